@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.22)
+project(foothold VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FOOTHOLD_BUILD_TESTS "Build the unit and integration tests" ON)
+option(FOOTHOLD_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
+option(FOOTHOLD_BUILD_CLI "Build the foothold command-line tool" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(CompilerOptions)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nanoflann REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PNG REQUIRED)
+
+# The library: every source under src/ (one concept per file).
+file(GLOB_RECURSE FOOTHOLD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(foothold ${FOOTHOLD_SOURCES})
+add_library(foothold::foothold ALIAS foothold)
+foothold_set_target_options(foothold)
+target_include_directories(foothold
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(foothold PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+                               PRIVATE nanoflann::nanoflann PNG::PNG)
+target_compile_definitions(foothold PRIVATE FOOTHOLD_VERSION="${PROJECT_VERSION}")
+
+if(FOOTHOLD_BUILD_CLI)
+  find_package(CLI11 REQUIRED)
+  file(GLOB FOOTHOLD_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/foothold/*.cpp)
+  add_executable(foothold_cli ${FOOTHOLD_CLI_SOURCES})
+  set_target_properties(foothold_cli PROPERTIES OUTPUT_NAME foothold)
+  foothold_set_target_options(foothold_cli)
+  target_link_libraries(foothold_cli PRIVATE foothold CLI11::CLI11)
+  target_compile_definitions(foothold_cli PRIVATE FOOTHOLD_VERSION="${PROJECT_VERSION}")
+endif()
+
+if(FOOTHOLD_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(FOOTHOLD_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,8 @@
+find_package(benchmark REQUIRED)
+file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_benchmark.cpp)
+foreach(source ${BENCH_SOURCES})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  foothold_set_target_options(${name})
+  target_link_libraries(${name} PRIVATE foothold benchmark::benchmark)
+endforeach()

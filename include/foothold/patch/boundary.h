@@ -1,0 +1,81 @@
+// The boundary of a patch: a closed convex region in the patch's local xy plane (meters).
+//
+//  circle     d = [r]                    x^2/r^2 + y^2/r^2 <= 1            (paper Eq. 2)
+//  ellipse    d = [dx, dy]               x^2/dx^2 + y^2/dy^2 <= 1          (paper Eq. 2)
+//  rectangle  d = [dx, dy]               |x| <= dx, |y| <= dy              (paper Eqs. 3-4)
+//  quad       d = [d1, d2, d3, d4, g]    convex quadrilateral with vertices
+//             v_i = d_i (cos a_i, sin a_i), a = (g, pi - g, pi + g, -g), 0 < g < pi/2.
+//             Its diagonals v1-v3 and v2-v4 cross at the origin, so it is always convex and
+//             contains the origin.
+#pragma once
+
+#include <array>
+#include <span>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace foothold {
+
+enum class BoundaryType { kCircle, kEllipse, kRectangle, kQuad };
+
+/// "circle", "ellipse", "rectangle" or "quad".
+std::string_view ToString(BoundaryType type);
+/// @throws std::invalid_argument naming `field` for an unknown name.
+BoundaryType BoundaryTypeFromString(std::string_view name, std::string_view field = "boundary");
+
+class Boundary {
+ public:
+  /// @throws std::invalid_argument unless 0 < radius_m < inf.
+  static Boundary Circle(double radius_m);
+  /// @throws std::invalid_argument unless both radii are positive and finite.
+  static Boundary Ellipse(double dx_m, double dy_m);
+  /// @throws std::invalid_argument unless both half-widths are positive and finite.
+  static Boundary Rectangle(double dx_m, double dy_m);
+  /// @throws std::invalid_argument unless every d_i > 0 is finite and 0 < gamma < pi/2.
+  static Boundary Quad(double d1_m, double d2_m, double d3_m, double d4_m, double gamma_rad);
+  /// From the patch JSON "d" array for `type` (1, 2, 2 or 5 values).
+  /// @throws std::invalid_argument naming `field` for a wrong count or a value out of range.
+  static Boundary FromParameters(BoundaryType type, std::span<const double> d,
+                                 std::string_view field = "d");
+
+  BoundaryType type() const { return type_; }
+  /// The "d" parameters in the order above.
+  std::span<const double> parameters() const { return {d_.data(), count_}; }
+
+  /// Implicit boundary function, <= 0 inside. Circle and ellipse: Eq. 2 (dimensionless).
+  /// Rectangle and quad: the largest signed distance (m) from u to the edges' lines (Eq. 4).
+  double Implicit(const Eigen::Vector2d& u) const;
+  /// Implicit(u) <= tolerance.
+  bool Contains(const Eigen::Vector2d& u, double tolerance = 0.0) const;
+
+  /// The vertices of a rectangle or quad, counter-clockwise starting with v1; empty for conics.
+  std::vector<Eigen::Vector2d> Vertices() const;
+  bool IsPolygon() const { return type_ == BoundaryType::kRectangle || type_ == BoundaryType::kQuad; }
+
+  /// Enclosed area (m^2).
+  double Area() const;
+  /// Axis-aligned bounding box in the local xy plane: (min, max) corners (m).
+  std::pair<Eigen::Vector2d, Eigen::Vector2d> BoundingBox() const;
+  /// Distance from the origin to the nearest boundary point (m): the largest circle about the
+  /// origin inside the boundary.
+  double InscribedRadius() const;
+  /// Distance from the origin to the farthest boundary point (m).
+  double CircumscribedRadius() const;
+
+  /// `n` >= 3 points on the boundary curve, counter-clockwise. Polygons include their vertices.
+  std::vector<Eigen::Vector2d> SamplePerimeter(int n) const;
+
+  bool operator==(const Boundary& other) const = default;
+
+ private:
+  explicit Boundary(BoundaryType type);
+
+  BoundaryType type_;
+  std::array<double, 5> d_{};
+  std::size_t count_ = 0;
+};
+
+}  // namespace foothold

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Runs every foothold test: installs what is missing, builds, runs the unit and integration
+# tests, then runs them again built with AddressSanitizer + UndefinedBehaviorSanitizer.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+"$root/scripts/setup.sh"
+jobs=$(nproc)
+
+echo "== build (Release)"
+"$root/scripts/build.sh" "$root/build"
+echo "== tests (Release)"
+ctest --test-dir "$root/build" --output-on-failure --parallel "$jobs"
+
+echo "== build (AddressSanitizer + UndefinedBehaviorSanitizer)"
+"$root/scripts/build.sh" "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DFOOTHOLD_SANITIZE=ON -DFOOTHOLD_BUILD_BENCHMARKS=OFF
+echo "== tests (AddressSanitizer + UndefinedBehaviorSanitizer)"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir "$root/build-asan" --output-on-failure --parallel "$jobs"

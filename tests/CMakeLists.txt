@@ -1,0 +1,40 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+find_package(PCL 1.10 QUIET COMPONENTS common io)
+
+set(FOOTHOLD_REAL_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data/real" CACHE PATH
+    "Folder of the real sensor clouds the tests read (never copied into the repository)")
+
+file(GLOB SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(foothold_test_support STATIC ${SUPPORT_SOURCES})
+foothold_set_target_options(foothold_test_support)
+target_include_directories(foothold_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(foothold_test_support PUBLIC foothold GTest::gtest GTest::gtest_main)
+target_compile_definitions(foothold_test_support PRIVATE
+  FOOTHOLD_REAL_DATA_DIR="${FOOTHOLD_REAL_DATA_DIR}"
+  FOOTHOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FOOTHOLD_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+# One executable per test file, named after its path: tests/patch/patch_test.cpp -> patch_patch_test.
+file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+foreach(source ${TEST_SOURCES})
+  file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${source})
+  string(REGEX REPLACE "\\.cpp$" "" name ${rel})
+  string(REPLACE "/" "_" name ${name})
+  if(name MATCHES "_pcl_test$" AND NOT PCL_FOUND)
+    message(STATUS "PCL not found: skipping ${name}")
+    continue()
+  endif()
+  add_executable(${name} ${source})
+  foothold_set_target_options(${name})
+  target_link_libraries(${name} PRIVATE foothold_test_support)
+  if(name MATCHES "_pcl_test$")
+    target_include_directories(${name} SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+    target_link_libraries(${name} PRIVATE ${PCL_LIBRARIES})
+  endif()
+  if(name MATCHES "^cli_")
+    add_dependencies(${name} foothold_cli)
+    target_compile_definitions(${name} PRIVATE FOOTHOLD_CLI_PATH="$<TARGET_FILE:foothold_cli>")
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endforeach()
