@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "foothold/common/error.h"
@@ -67,8 +68,9 @@ Boundary Boundary::Quad(double d1_m, double d2_m, double d3_m, double d4_m, doub
 
 Boundary Boundary::FromParameters(BoundaryType type, std::span<const double> d,
                                   std::string_view field) {
-  const std::size_t expected =
-      type == BoundaryType::kCircle ? 1 : type == BoundaryType::kQuad ? 5 : 2;
+  const std::size_t expected = type == BoundaryType::kCircle ? 1
+                               : type == BoundaryType::kQuad ? 5
+                                                             : 2;
   const std::string name(field);
   if (d.size() != expected) {
     ThrowInvalid(name + ".size", d.size(),
@@ -177,7 +179,8 @@ double Boundary::InscribedRadius() const {
       double r = std::numeric_limits<double>::infinity();
       for (std::size_t i = 0; i < 4; ++i) {
         const Eigen::Vector2d e = v[(i + 1) % 4] - v[i];
-        r = std::min(r, Cross(e, v[i]) / e.norm());
+        // Twice the area of the triangle (origin, v_i, v_i+1) over its base.
+        r = std::min(r, Cross(v[i], e) / e.norm());
       }
       return r;
     }
@@ -212,13 +215,36 @@ std::vector<Eigen::Vector2d> Boundary::SamplePerimeter(int n) const {
     }
     return out;
   }
+  // Polygons: max(n, 4) points, every vertex among them. Each edge gets at least its start
+  // vertex; the other points go to the edges in proportion to their lengths (largest remainder).
   const std::vector<Eigen::Vector2d> v = Vertices();
+  const int total = std::max(n, 4);
+  double lengths[4];
   double perimeter = 0.0;
-  for (std::size_t i = 0; i < 4; ++i) perimeter += (v[(i + 1) % 4] - v[i]).norm();
+  for (std::size_t i = 0; i < 4; ++i) {
+    lengths[i] = (v[(i + 1) % 4] - v[i]).norm();
+    perimeter += lengths[i];
+  }
+  int counts[4];
+  double remainders[4];
+  int assigned = 0;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const double share = (total - 4) * lengths[i] / perimeter;
+    counts[i] = 1 + static_cast<int>(std::floor(share));
+    remainders[i] = share - std::floor(share);
+    assigned += counts[i];
+  }
+  while (assigned < total) {
+    const std::size_t i =
+        static_cast<std::size_t>(std::max_element(remainders, remainders + 4) - remainders);
+    ++counts[i];
+    remainders[i] = -1.0;
+    ++assigned;
+  }
   for (std::size_t i = 0; i < 4; ++i) {
     const Eigen::Vector2d e = v[(i + 1) % 4] - v[i];
-    const int m = std::max(1, static_cast<int>(std::lround(n * e.norm() / perimeter)));
-    for (int j = 0; j < m; ++j) out.push_back(v[i] + e * (static_cast<double>(j) / m));
+    for (int j = 0; j < counts[i]; ++j)
+      out.push_back(v[i] + e * (static_cast<double>(j) / counts[i]));
   }
   return out;
 }

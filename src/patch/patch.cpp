@@ -1,6 +1,8 @@
 #include "foothold/patch/patch.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "foothold/common/error.h"
@@ -8,11 +10,13 @@
 namespace foothold {
 namespace {
 
-constexpr SurfaceType kAllSurfaces[] = {
-    SurfaceType::kPlane,           SurfaceType::kEllipticParaboloid,
-    SurfaceType::kHyperbolicParaboloid, SurfaceType::kCylindricParaboloid,
-    SurfaceType::kCircularParaboloid,   SurfaceType::kSphere,
-    SurfaceType::kCylinder};
+constexpr SurfaceType kAllSurfaces[] = {SurfaceType::kPlane,
+                                        SurfaceType::kEllipticParaboloid,
+                                        SurfaceType::kHyperbolicParaboloid,
+                                        SurfaceType::kCylindricParaboloid,
+                                        SurfaceType::kCircularParaboloid,
+                                        SurfaceType::kSphere,
+                                        SurfaceType::kCylinder};
 
 std::string KText(const Eigen::Vector2d& k) {
   return "[" + internal::ToText(k.x()) + ", " + internal::ToText(k.y()) + "]";
@@ -27,11 +31,12 @@ void RequireCurvatures(SurfaceType s, const Eigen::Vector2d& k) {
       RequireValue(kx == 0.0 && ky == 0.0, "k", v, "a plane has k = [0, 0]");
       return;
     case SurfaceType::kEllipticParaboloid:
-      RequireValue(kx * ky > 0.0 && kx != ky, "k", v,
+      // Signs compared directly: kx * ky would underflow to 0 for tiny curvatures.
+      RequireValue(kx != 0.0 && ky != 0.0 && (kx > 0.0) == (ky > 0.0) && kx != ky, "k", v,
                    "an elliptic paraboloid has kx, ky of the same sign and kx != ky");
       return;
     case SurfaceType::kHyperbolicParaboloid:
-      RequireValue(kx * ky < 0.0, "k", v,
+      RequireValue(kx != 0.0 && ky != 0.0 && (kx > 0.0) != (ky > 0.0), "k", v,
                    "a hyperbolic paraboloid has kx, ky nonzero of opposite signs");
       return;
     case SurfaceType::kCylindricParaboloid:
@@ -51,13 +56,19 @@ void RequireCurvatures(SurfaceType s, const Eigen::Vector2d& k) {
   }
 }
 
-// zl for the circular sections of Eqs. 5-6 written without cancellation:
-// (1 - sqrt(1 - k^2 s))/k = k s / (1 + sqrt(1 - k^2 s)), s = squared radial distance.
-double CircularHeight(double k, double s) {
+// 1 - k^2 s, where s is the squared radial distance, or NaN outside the surface's domain. A
+// point within rounding of the rim (|k| |u| = 1, reached when |k| d = 1) is put on the rim:
+// k^2 s carries a rounding error of a few eps there, and the rim is part of the patch.
+double RimClearance(double k, double s) {
+  constexpr double kRimTolerance = 8.0 * std::numeric_limits<double>::epsilon();
   const double w = 1.0 - k * k * s;
-  if (w < 0.0) return std::numeric_limits<double>::quiet_NaN();
-  return k * s / (1.0 + std::sqrt(w));
+  if (w >= 0.0) return w;
+  return w >= -kRimTolerance ? 0.0 : std::numeric_limits<double>::quiet_NaN();
 }
+
+// zl for the circular sections of Eqs. 5-6 written without cancellation:
+// (1 - sqrt(1 - k^2 s))/k = k s / (1 + sqrt(1 - k^2 s)).
+double CircularHeight(double k, double s) { return k * s / (1.0 + std::sqrt(RimClearance(k, s))); }
 
 }  // namespace
 
@@ -127,7 +138,8 @@ Patch::Patch(SurfaceType surface, const Eigen::Vector2d& k, const Boundary& boun
   }
   if (surface == SurfaceType::kCylinder) {
     const double kd = std::abs(k.y()) * boundary.parameters()[1];
-    RequireValue(kd <= 1.0, "|k| d[1]", kd, "a cylinder needs |k| dy <= 1 (the half-cylinder's rim)");
+    RequireValue(kd <= 1.0, "|k| d[1]", kd,
+                 "a cylinder needs |k| dy <= 1 (the half-cylinder's rim)");
   }
 }
 
@@ -171,11 +183,11 @@ double Patch::Height(const Eigen::Vector2d& u) const {
 Eigen::Vector2d Patch::HeightGradient(const Eigen::Vector2d& u) const {
   switch (surface_) {
     case SurfaceType::kSphere: {
-      const double w = 1.0 - k_.x() * k_.x() * u.squaredNorm();
+      const double w = RimClearance(k_.x(), u.squaredNorm());
       return k_.x() * u / std::sqrt(w);
     }
     case SurfaceType::kCylinder: {
-      const double w = 1.0 - k_.y() * k_.y() * u.y() * u.y();
+      const double w = RimClearance(k_.y(), u.y() * u.y());
       return Eigen::Vector2d(0.0, k_.y() * u.y() / std::sqrt(w));
     }
     default:

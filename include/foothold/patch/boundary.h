@@ -53,7 +53,9 @@ class Boundary {
 
   /// The vertices of a rectangle or quad, counter-clockwise starting with v1; empty for conics.
   std::vector<Eigen::Vector2d> Vertices() const;
-  bool IsPolygon() const { return type_ == BoundaryType::kRectangle || type_ == BoundaryType::kQuad; }
+  bool IsPolygon() const {
+    return type_ == BoundaryType::kRectangle || type_ == BoundaryType::kQuad;
+  }
 
   /// Enclosed area (m^2).
   double Area() const;
@@ -65,7 +67,11 @@ class Boundary {
   /// Distance from the origin to the farthest boundary point (m).
   double CircumscribedRadius() const;
 
-  /// `n` >= 3 points on the boundary curve, counter-clockwise. Polygons include their vertices.
+  /// Points on the boundary curve (m), counter-clockwise. Circle and ellipse: exactly `n` points
+  /// (dx cos a, dy sin a) at a = 2 pi i / n, starting at (dx, 0). Rectangle and quad: exactly
+  /// max(n, 4) points starting at v1, every vertex included, the others spread over the edges in
+  /// proportion to their lengths.
+  /// @throws std::invalid_argument if n < 3.
   std::vector<Eigen::Vector2d> SamplePerimeter(int n) const;
 
   bool operator==(const Boundary& other) const = default;

@@ -5,14 +5,16 @@
 // out of the surface (toward the sensor). Positive curvature bends the surface toward +z
 // (concave, a bowl); negative curvature bends it away (convex, a dome).
 //
-//  surface                JSON name               k (1/m)        zl(u)
-//  plane                  plane                   [0, 0]         0
-//  elliptic paraboloid    elliptic_paraboloid     [kx, ky]       (kx x^2 + ky y^2)/2, kx ky > 0, kx != ky
-//  hyperbolic paraboloid  hyperbolic_paraboloid   [kx, ky]       same, kx ky < 0
-//  cylindric paraboloid   cylindric_paraboloid    [0, ky]        ky y^2/2 (or [kx, 0]: kx x^2/2)
-//  circular paraboloid    circular_paraboloid     [k, k]         k (x^2 + y^2)/2
-//  upright hemisphere     sphere                  [k]            (1 - sqrt(1 - k^2 |u|^2))/k   (Eq. 5)
-//  circular half-cylinder cylinder                [k]            (1 - sqrt(1 - k^2 y^2))/k     (Eq. 6)
+// clang-format off
+//  surface                JSON name              k (1/m)   zl(u)
+//  plane                  plane                  [0, 0]    0
+//  elliptic paraboloid    elliptic_paraboloid    [kx, ky]  (kx x^2 + ky y^2)/2, kx ky > 0, kx != ky
+//  hyperbolic paraboloid  hyperbolic_paraboloid  [kx, ky]  same, kx ky < 0
+//  cylindric paraboloid   cylindric_paraboloid   [0, ky]   ky y^2/2 (or [kx, 0]: kx x^2/2)
+//  circular paraboloid    circular_paraboloid    [k, k]    k (x^2 + y^2)/2
+//  upright hemisphere     sphere                 [k]       (1 - sqrt(1 - k^2 |u|^2))/k   (Eq. 5)
+//  circular half-cylinder cylinder               [k]       (1 - sqrt(1 - k^2 y^2))/k     (Eq. 6)
+// clang-format on
 //
 // Internally k() is always the pair of principal curvatures at the apex: (k, k) for a sphere and
 // (0, k) for a cylinder. Allowed boundaries: elliptic and hyperbolic -> ellipse; cylindric
@@ -73,9 +75,11 @@ class Patch {
   const Pose& pose() const { return X_WL_; }
 
   /// zl(u) (m) at a local point u (m). For sphere and cylinder outside the surface's domain
-  /// (|k| |u| > 1) the result is NaN.
+  /// (|k| |u| > 1, resp. |k| |y| > 1, by more than rounding) the result is NaN; a point within
+  /// rounding (8 eps in 1 - k^2 |u|^2) of the rim gets the rim's height 1/k.
   double Height(const Eigen::Vector2d& u_L) const;
-  /// Gradient of zl at u (dimensionless).
+  /// Gradient of zl at u (dimensionless). Infinite on the rim of a sphere or cylinder, NaN outside
+  /// its domain.
   Eigen::Vector2d HeightGradient(const Eigen::Vector2d& u_L) const;
   /// (u, zl(u)) in L.
   Eigen::Vector3d SurfacePointLocal(const Eigen::Vector2d& u_L) const;
