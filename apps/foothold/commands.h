@@ -15,5 +15,9 @@ enum ExitCode : int {
   kInputError = 3,  ///< A file could not be read, or a value in it is invalid.
 };
 
+/// `foothold patch sample PATCH.json --out CLOUD [--points N] [--noise SIGMA] [--seed S]`:
+/// a synthetic cloud of N points (default 1000) per patch, with Gaussian noise of SIGMA m along
+/// the normal, written as ASCII PCD, PLY or XYZ (cmd_patch_sample.cpp).
+void RegisterPatchSample(CLI::App& app);
 
 }  // namespace foothold::cli
