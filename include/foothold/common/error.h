@@ -9,10 +9,12 @@
 // fit) are statuses in the result structs, never exceptions.
 #pragma once
 
+#include <charconv>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <type_traits>
 
 namespace foothold {
 
@@ -24,12 +26,18 @@ class ParseError : public std::runtime_error {
 
 namespace internal {
 
+/// Values as they appear in messages; floating point in the shortest form that round-trips.
 template <typename T>
 std::string ToText(const T& value) {
-  std::ostringstream out;
-  out.precision(17);
-  out << value;
-  return out.str();
+  if constexpr (std::is_floating_point_v<T>) {
+    char buffer[64];
+    const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+    return std::string(buffer, result.ptr);
+  } else {
+    std::ostringstream out;
+    out << value;
+    return out.str();
+  }
 }
 
 }  // namespace internal
