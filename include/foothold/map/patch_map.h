@@ -1,0 +1,88 @@
+// The patch map (paper Sec. I, Fig. 2-b): footholds, each an environment patch with its contact
+// for a foot, indexed over the ground plane for a footstep planner.
+//
+// The ground plane is the plane through the world origin orthogonal to `up_W` (gravity's
+// opposite). Its coordinates g = (g1, g2) are p_W . e1 and p_W . e2 for a fixed right-handed
+// basis (e1, e2, up_W). The plane is cut into square cells of `cell_size_m`; like the original's
+// map cells, a cell holds at most one foothold: the one with the highest score (ties: the one
+// inserted first), so a map built from the same footholds in the same order is always the same.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include "foothold/io/patch_json.h"
+
+namespace foothold {
+
+/// One foothold of the map.
+struct MapPatch {
+  /// The environment patch with its other fields (fit statistics, "contact", ...).
+  PatchRecord record;
+  /// Where the foothold is, in W (m): the contact sole's centre, or the patch apex.
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  /// The sole's x axis in W for the contact (unit), or the patch's x axis.
+  Eigen::Vector3d heading_W = Eigen::Vector3d::UnitX();
+  /// Higher is better; see the pipeline's documentation for how it is computed.
+  double score = 0.0;
+};
+
+class PatchMap {
+ public:
+  /// @throws std::invalid_argument unless up_W is finite and nonzero (it is normalized) and
+  ///     0 < cell_size_m < inf.
+  PatchMap(const Eigen::Vector3d& up_W, double cell_size_m);
+
+  const Eigen::Vector3d& up_W() const { return up_W_; }
+  double cell_size_m() const { return cell_size_m_; }
+  /// The footholds, in the order their cells were first filled.
+  const std::vector<MapPatch>& patches() const { return patches_; }
+
+  /// Ground-plane coordinates of p_W (m).
+  Eigen::Vector2d Ground(const Eigen::Vector3d& p_W) const;
+
+  /// Adds `patch` to its cell unless the cell holds one with a score >= patch.score. Returns
+  /// whether it was kept. @throws std::invalid_argument if p_W or score is not finite.
+  bool Insert(MapPatch patch);
+
+  /// Indices of the footholds whose ground coordinates lie in the box [lo_G, hi_G] (m), sorted.
+  std::vector<std::size_t> InRegion(const Eigen::Vector2d& lo_G, const Eigen::Vector2d& hi_G) const;
+
+  /// Indices of the footholds within radius_m (ground distance) of p_W, nearest first.
+  std::vector<std::size_t> Near(const Eigen::Vector3d& p_W, double radius_m) const;
+
+  /// The best foothold within radius_m (ground distance) of target_W for a robot facing
+  /// heading_W: the one maximizing
+  ///   score * (1 - 0.5 d / radius_m) * (0.5 + 0.5 cos(dpsi)),
+  /// d the ground distance and dpsi the angle between the foothold's and the robot's headings in
+  /// the ground plane (a flat sole is symmetric under a half turn, so dpsi is taken mod pi).
+  /// Empty when no foothold is that close or every candidate scores <= 0.
+  std::optional<std::size_t> BestNear(const Eigen::Vector3d& target_W,
+                                      const Eigen::Vector3d& heading_W, double radius_m) const;
+
+  /// {"up": [..], "cell_size": m, "patches": [patch record JSON + "score"]}. The foothold
+  /// position and heading are stored as "foothold": {"p": [..], "heading": [..]}.
+  nlohmann::json ToJson() const;
+  /// The inverse of ToJson. @throws std::invalid_argument naming the field for bad content.
+  static PatchMap FromJson(const nlohmann::json& json);
+
+ private:
+  std::int64_t CellKey(const Eigen::Vector3d& p_W) const;
+  // Indices of the footholds whose cells meet the box [lo_G, hi_G], sorted (a superset).
+  std::vector<std::size_t> Candidates(const Eigen::Vector2d& lo_G,
+                                      const Eigen::Vector2d& hi_G) const;
+
+  Eigen::Vector3d up_W_;
+  Eigen::Vector3d e1_W_;
+  Eigen::Vector3d e2_W_;
+  double cell_size_m_;
+  std::vector<MapPatch> patches_;
+  std::unordered_map<std::int64_t, std::size_t> cells_;
+};
+
+}  // namespace foothold
