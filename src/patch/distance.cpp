@@ -1,0 +1,556 @@
+#include "foothold/patch/distance.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "foothold/common/error.h"
+
+namespace foothold {
+namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+struct Local {
+  Eigen::Vector3d p;
+  double distance;
+  double signed_distance;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Paraboloids (Eq. 1).
+//
+// Write the surface as z = (1/2) sum_i k_i x_i^2 over N <= 2 curved coordinates x_i (a
+// straight coordinate of u, as in a cylindric paraboloid, keeps the query's value). A stationary
+// point p of |p - q|^2 on F(p) = (1/2) sum_i k_i x_i^2 - z = 0 has p - q = -lambda grad F(p)
+// = -lambda (k_1 x_1, .., k_N x_N, -1), i.e. p = (I + lambda K)^-1 (q + lambda zhat):
+//   x_i = a_i / (1 + lambda k_i),   z = qz + lambda,                                       (A)
+// with a_i the query's coordinates, and F(p) = 0 becomes
+//   g(lambda) = qz + lambda - (1/2) sum_i k_i a_i^2 / (1 + lambda k_i)^2 = 0.              (B)
+// Clearing the denominators of (B) gives a quintic for N = 2 (a cubic for N = 1): -2 (1 +
+// lambda kx)^2 (1 + lambda ky)^2 g(lambda) is the quintic of the original implementation's notes
+// (its coefficients check out symbolically). It is not formed. Instead: this is a quadratic
+// objective under one quadratic equality constraint that takes both signs, so by Moré's
+// characterisation (J. J. Moré, "Generalizations of the trust region problem", Optimization
+// Methods and Software 2, 1993) p is a GLOBAL minimiser iff (A) and (B)
+// hold with I + lambda K positive semidefinite: 1 + lambda k_i >= 0 for all i. Where all
+// 1 + lambda k_i > 0,
+//   g'(lambda) = 1 + sum_i k_i^2 a_i^2 / (1 + lambda k_i)^3 > 0,                           (C)
+// so g has at most one root there, and g -> -inf at a lower pole -1/k_i (k_i > 0, a_i != 0),
+// +inf at an upper pole (k_i < 0, a_i != 0), and +-inf as lambda -> +-inf. The minimiser is
+// that root, unless the bounding pole has a_i = 0 (the query is on a symmetry plane) and g does
+// not change sign before it: then lambda = -1/k_i, x_i is free in (A) and follows from F = 0.
+// That is the query beyond the osculating centre, whose closest point leaves the symmetry plane
+// (two mirror minimisers; we return x_i > 0).
+// Bracket: lambda = z - qz and |p - q| = |lambda| sqrt(1 + sum k_i^2 x_i^2) >= |lambda|, and
+// the minimum is at most the vertical distance |q - (a, zl(a))| = |g(0)|. So the root lies in
+// [-|g(0)|, 0) when g(0) > 0 (query above the surface) and in (0, |g(0)|] otherwise.
+// We solve (B) on that bracket (cut at the poles) by Newton's method safeguarded by bisection,
+// which converges from any start because g is monotone on the bracket.
+
+template <int N>
+struct Curved {
+  std::array<double, N> k;  // curvatures (1/m)
+  std::array<double, N> a;  // the query's coordinates, >= 0 (m)
+  double qz;                // the query's height (m)
+};
+
+// g, g' and g'' of (B), (C) at lambda, skipping term `skip` (-1: none), and the distance in
+// lambda to the nearest pole.
+struct GValues {
+  double g;
+  double dg;
+  double d2g;
+  double pole_distance;
+};
+
+template <int N>
+inline GValues EvaluateG(const Curved<N>& c, double lambda, int skip) {
+  double sum = 0.0;
+  double dsum = 0.0;
+  double d2sum = 0.0;
+  double pole_distance = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < N; ++i) {
+    if (i == skip) continue;
+    const double s = 1.0 + lambda * c.k[i];
+    const double inv = 1.0 / s;
+    const double x = c.a[i] * inv;
+    const double kx = c.k[i] * x;
+    const double t = kx * kx * inv;  // k^2 a^2 / s^3
+    sum += kx * x;                   // k a^2 / s^2
+    dsum += t;
+    d2sum += t * c.k[i] * inv;  // k^3 a^2 / s^4
+    pole_distance = std::min(pole_distance, std::abs(s / c.k[i]));
+  }
+  return {c.qz + lambda - 0.5 * sum, 1.0 + dsum, -3.0 * d2sum, pole_distance};
+}
+
+template <int N>
+inline double Height(const std::array<double, N>& k, const std::array<double, N>& x) {
+  double z = 0.0;
+  for (int i = 0; i < N; ++i) z += 0.5 * k[i] * x[i] * x[i];
+  return z;
+}
+
+template <int N>
+inline double SquaredDistance(const Curved<N>& c, const std::array<double, N>& x) {
+  double d2 = 0.0;
+  for (int i = 0; i < N; ++i) d2 += (x[i] - c.a[i]) * (x[i] - c.a[i]);
+  const double dz = Height<N>(c.k, x) - c.qz;
+  return d2 + dz * dz;
+}
+
+// x_i from F = 0 at multiplier lambda, the other coordinates fixed: k_i x_i^2 / 2 = qz + lambda
+// - (other terms). Well conditioned exactly where (A) is not (1 + lambda k_i near 0).
+template <int N>
+inline double FromConstraint(const Curved<N>& c, const std::array<double, N>& x, double lambda,
+                             int i) {
+  double rest = c.qz + lambda;
+  for (int j = 0; j < N; ++j) {
+    if (j != i) rest -= 0.5 * c.k[j] * x[j] * x[j];
+  }
+  return std::sqrt(std::max(0.0, 2.0 * rest / c.k[i]));
+}
+
+// Half the gradient of D(x) = |x - a|^2 + (zl(x) - qz)^2 in the curved coordinates: zero at a
+// stationary point (q - p along the normal). Its Hessian (halved) is
+//   H = I + (K x)(K x)^T + (zl - qz) K.
+template <int N>
+inline std::array<double, N> HalfGradient(const Curved<N>& c, const std::array<double, N>& x) {
+  const double e = Height<N>(c.k, x) - c.qz;
+  std::array<double, N> g;
+  for (int i = 0; i < N; ++i) g[i] = (x[i] - c.a[i]) + e * c.k[i] * x[i];
+  return g;
+}
+
+template <int N>
+inline double Norm(const std::array<double, N>& v) {
+  double s = 0.0;
+  for (int i = 0; i < N; ++i) s += v[i] * v[i];
+  return std::sqrt(s);
+}
+
+// Near a pole of (A), 1 + lambda k_i is small and x_i = a_i / (1 + lambda k_i) loses digits to
+// the rounding of lambda. F = 0 gives x_i well conditioned there; of the two candidates keep the
+// closer to the query (both are surface points: the closer is the better minimiser; the farther
+// may be a saddle, such as the in-plane point for a query just off a symmetry plane beyond its
+// osculating centre), or the more stationary when their distances tie to rounding. Then Newton
+// steps on the stationarity condition in x fix what rounding is left in the well-conditioned
+// directions (kx ~ ky puts both poles together and makes only the in-between direction flat);
+// a step is kept only if it makes the gradient smaller without moving away from q.
+template <int N>
+void Refine(const Curved<N>& c, double lambda, int worst, std::array<double, N>* x) {
+  std::array<double, N> alt = *x;
+  alt[worst] = FromConstraint<N>(c, *x, lambda, worst);
+  double d2 = SquaredDistance<N>(c, *x);
+  const double d2_alt = SquaredDistance<N>(c, alt);
+  double residual = Norm<N>(HalfGradient<N>(c, *x));
+  const double residual_alt = Norm<N>(HalfGradient<N>(c, alt));
+  const double tie = 4.0 * kEps * std::max(d2, d2_alt);
+  if (d2_alt < d2 - tie || (d2_alt <= d2 + tie && residual_alt < residual)) {
+    *x = alt;
+    d2 = d2_alt;
+    residual = residual_alt;
+  }
+  for (int step = 0; step < 2 && residual > 0.0; ++step) {
+    const std::array<double, N> g = HalfGradient<N>(c, *x);
+    const double e = Height<N>(c.k, *x) - c.qz;
+    std::array<double, N> next = *x;
+    if constexpr (N == 1) {
+      const double kx = c.k[0] * (*x)[0];
+      const double h = 1.0 + kx * kx + e * c.k[0];
+      if (!(h > 0.0)) return;
+      next[0] -= g[0] / h;
+    } else {
+      const double kx0 = c.k[0] * (*x)[0];
+      const double kx1 = c.k[1] * (*x)[1];
+      const double h00 = 1.0 + kx0 * kx0 + e * c.k[0];
+      const double h11 = 1.0 + kx1 * kx1 + e * c.k[1];
+      const double h01 = kx0 * kx1;
+      const double det = h00 * h11 - h01 * h01;
+      if (!(det > 0.0 && h00 > 0.0)) return;  // not at a minimum's convex basin
+      next[0] -= (h11 * g[0] - h01 * g[1]) / det;
+      next[1] -= (h00 * g[1] - h01 * g[0]) / det;
+    }
+    for (int i = 0; i < N; ++i) next[i] = std::max(0.0, next[i]);
+    const double next_residual = Norm<N>(HalfGradient<N>(c, next));
+    const double next_d2 = SquaredDistance<N>(c, next);
+    if (!(next_residual < residual && next_d2 <= d2 * (1.0 + 4.0 * kEps))) return;
+    *x = next;
+    residual = next_residual;
+    d2 = next_d2;
+  }
+}
+
+// The curved coordinates x_i >= 0 of the closest point to (a, qz) (a_i >= 0).
+template <int N>
+std::array<double, N> SolveCurved(const Curved<N>& c) {
+  std::array<double, N> x = c.a;
+  const double g0 = c.qz - Height<N>(c.k, c.a);
+  if (g0 == 0.0) return x;  // the query is on the surface
+
+  // The bracket [lo, hi] of the root; an endpoint at a pole is open (never evaluated).
+  const double h = std::abs(g0);
+  double lo = 0.0;
+  double hi = 0.0;
+  int pole = -1;
+  if (g0 > 0.0) {
+    lo = -h;
+    for (int i = 0; i < N; ++i) {
+      if (c.k[i] > 0.0 && -1.0 / c.k[i] >= lo) {  // a pole wins a tie (never evaluated)
+        lo = -1.0 / c.k[i];
+        pole = i;
+      }
+    }
+  } else {
+    hi = h;
+    for (int i = 0; i < N; ++i) {
+      if (c.k[i] < 0.0 && -1.0 / c.k[i] <= hi) {
+        hi = -1.0 / c.k[i];
+        pole = i;
+      }
+    }
+  }
+  bool lo_open = g0 > 0.0 && pole >= 0;
+  bool hi_open = g0 < 0.0 && pole >= 0;
+
+  // Degenerate case: the bounding pole's term vanishes (a_i = 0), so g is finite there.
+  if (pole >= 0 && c.a[pole] == 0.0) {
+    const double lp = g0 > 0.0 ? lo : hi;
+    const double gp = EvaluateG<N>(c, lp, pole).g;
+    if ((g0 > 0.0 && gp >= 0.0) || (g0 < 0.0 && gp <= 0.0)) {
+      for (int j = 0; j < N; ++j) {
+        if (j != pole) x[j] = c.a[j] / (1.0 + lp * c.k[j]);
+      }
+      x[pole] = FromConstraint<N>(c, x, lp, pole);
+      return x;
+    }
+    // Otherwise g changes sign strictly inside; the pole stays open (its term is 0/0 there).
+  }
+
+  // Safeguarded Newton from lambda = 0 (whose first step is the first-order projection of q onto
+  // the surface), bisecting whenever a step leaves the bracket or does not halve the last one.
+  double lambda = 0.0;
+  GValues v = EvaluateG<N>(c, 0.0, -1);
+  double step_old = std::numeric_limits<double>::infinity();  // accept the first Newton step
+  double step = step_old;
+  for (int iteration = 0; iteration < 200; ++iteration) {
+    double next = lambda - v.g / v.dg;
+    const bool inside =
+        (next > lo || (next == lo && !lo_open)) && (next < hi || (next == hi && !hi_open));
+    const bool newton = inside && std::abs(2.0 * v.g) <= std::abs(step_old * v.dg);
+    step_old = step;
+    if (newton) {
+      step = lambda - next;
+    } else {
+      step = 0.5 * (hi - lo);
+      next = lo + step;
+    }
+    if (next == lambda) break;
+    // Newton's error after this step is about |g''/(2 g')| step^2 while the step is small
+    // against the distance to the nearest pole (where g'' changes fast): stop when that is
+    // below rounding, without another evaluation.
+    if (newton && std::abs(step) <= 1e-3 * v.pole_distance &&
+        0.5 * std::abs(v.d2g / v.dg) * step * step <= kEps * std::abs(next)) {
+      lambda = next;
+      break;
+    }
+    lambda = next;
+    v = EvaluateG<N>(c, lambda, -1);
+    if (v.g == 0.0) break;
+    if (v.g > 0.0) {
+      hi = lambda;
+      hi_open = false;
+    } else {
+      lo = lambda;
+      lo_open = false;
+    }
+    if (std::abs(step) <= 2.0 * kEps * std::abs(lambda) ||
+        hi - lo <= 2.0 * kEps * std::abs(lambda)) {
+      break;
+    }
+  }
+
+  for (int i = 0; i < N; ++i) x[i] = c.a[i] / (1.0 + lambda * c.k[i]);
+  int worst = -1;
+  double worst_s = 1e-3;
+  for (int i = 0; i < N; ++i) {
+    const double s = std::abs(1.0 + lambda * c.k[i]);
+    if (s < worst_s) {
+      worst_s = s;
+      worst = i;
+    }
+  }
+  if (worst >= 0) Refine<N>(c, lambda, worst, &x);
+  return x;
+}
+
+inline Local Finish(const Eigen::Vector3d& q, const Eigen::Vector3d& p, double side) {
+  const double d = (q - p).norm();
+  return {p, d, side >= 0.0 ? d : -d};
+}
+
+Local ClosestPlane(const Eigen::Vector3d& q) {
+  return {Eigen::Vector3d(q.x(), q.y(), 0.0), std::abs(q.z()), q.z()};
+}
+
+// Elliptic and hyperbolic paraboloids: both curvatures nonzero and distinct.
+Local ClosestTwoCurvatures(const Eigen::Vector2d& k, const Eigen::Vector3d& q) {
+  const Curved<2> c{{k.x(), k.y()}, {std::abs(q.x()), std::abs(q.y())}, q.z()};
+  const std::array<double, 2> x = SolveCurved<2>(c);
+  const Eigen::Vector3d p(std::copysign(x[0], q.x()), std::copysign(x[1], q.y()),
+                          Height<2>(c.k, x));
+  return Finish(q, p, q.z() - Height<2>(c.k, c.a));
+}
+
+// Cylindric paraboloid: one curvature zero, the other coordinate is a straight line.
+Local ClosestCylindricParaboloid(const Eigen::Vector2d& k, const Eigen::Vector3d& q) {
+  const int i = k.x() != 0.0 ? 0 : 1;
+  const Curved<1> c{{k[i]}, {std::abs(q[i])}, q.z()};
+  const std::array<double, 1> x = SolveCurved<1>(c);
+  Eigen::Vector3d p(q.x(), q.y(), Height<1>(c.k, x));
+  p[i] = std::copysign(x[0], q[i]);
+  return Finish(q, p, q.z() - Height<1>(c.k, c.a));
+}
+
+// Circular paraboloid: by rotational symmetry the closest point lies in the half-plane through
+// the axis and the query (the radial coordinate is a 2D parabola problem). On the axis beyond
+// the centre of curvature every direction is a minimiser; we take +x.
+Local ClosestCircularParaboloid(double k, const Eigen::Vector3d& q) {
+  const double r = std::sqrt(q.x() * q.x() + q.y() * q.y());
+  const Curved<1> c{{k}, {r}, q.z()};
+  const std::array<double, 1> rho = SolveCurved<1>(c);
+  const Eigen::Vector2d dir =
+      r > 0.0 ? Eigen::Vector2d(q.x() / r, q.y() / r) : Eigen::Vector2d(1.0, 0.0);
+  const Eigen::Vector3d p(rho[0] * dir.x(), rho[0] * dir.y(), Height<1>(c.k, rho));
+  return Finish(q, p, q.z() - Height<1>(c.k, c.a));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Sphere (Eq. 5) and cylinder (Eq. 6): circles of centre c = (0, 0, 1/k) and radius R = 1/|k|
+// (in the yz plane for the cylinder, x free), restricted to the apex side of the rim plane
+// z = 1/k. If the query is on the apex side (k qz <= 1) its radial projection onto the circle
+// lies on the cap and is the closest point. Written without the large centre (stable as k -> 0):
+//   |q - c|^2 - R^2 = |q|^2 - 2 qz / k, so the signed distance, positive on the normal's side
+//   (towards c for k > 0), is
+//   s = sign(k) (R - |q - c|) = (2 qz - k |q|^2) / (1 + |k q - zhat|),
+// the unit normal there is n = (zhat - k q) / |zhat - k q| (= zhat when q = c: take the apex),
+// and p = q - s n. Otherwise (k qz > 1) the radial projection is on the far half, and since
+// |q - c - R m|^2 = |q - c|^2 + R^2 - 2 R (q - c).m decreases as (q - c).m grows, the minimiser
+// over the cap's unit directions m (m_z sign(k) <= 0) is on its rim m_z = 0, in the direction of
+// the query's horizontal offset (+x, resp. +y, when that is zero). The rim normal is -sign(k)
+// times that direction, so (q - p).n = sign(k) (R - |q_u|) gives the sign there.
+
+// The 2D circle problem in the plane (w, z): w is |u| (sphere) or y (cylinder). Returns the
+// closest w and z and the signed distance.
+struct CircleResult {
+  double w;
+  double z;
+  double distance;
+  double signed_distance;
+};
+
+CircleResult ClosestOnCircleCap(double k, double w, double z) {
+  if (k * z <= 1.0) {
+    const double mw = -k * w;
+    const double mz = 1.0 - k * z;
+    const double mn = std::sqrt(mw * mw + mz * mz);
+    const double s = (2.0 * z - k * (w * w + z * z)) / (1.0 + mn);
+    const double nw = mn > 0.0 ? mw / mn : 0.0;
+    const double nz = mn > 0.0 ? mz / mn : 1.0;
+    return {w - s * nw, z - s * nz, std::abs(s), s};
+  }
+  const double radius = 1.0 / std::abs(k);
+  const double rim_w = w >= 0.0 ? radius : -radius;
+  const double d = std::sqrt((w - rim_w) * (w - rim_w) + (z - 1.0 / k) * (z - 1.0 / k));
+  const double side = k > 0.0 ? radius - std::abs(w) : std::abs(w) - radius;
+  return {rim_w, 1.0 / k, d, side >= 0.0 ? d : -d};
+}
+
+Local ClosestSphere(double k, const Eigen::Vector3d& q) {
+  const double r = std::sqrt(q.x() * q.x() + q.y() * q.y());
+  const CircleResult c = ClosestOnCircleCap(k, r, q.z());
+  // The radial projection keeps the direction of q_u; at the centre's axis (r = 0) the apex or
+  // (beyond the rim plane) the +x rim point.
+  const Eigen::Vector2d dir =
+      r > 0.0 ? Eigen::Vector2d(q.x() / r, q.y() / r) : Eigen::Vector2d(1.0, 0.0);
+  return {Eigen::Vector3d(c.w * dir.x(), c.w * dir.y(), c.z), c.distance, c.signed_distance};
+}
+
+Local ClosestCylinder(double k, const Eigen::Vector3d& q) {
+  const CircleResult c = ClosestOnCircleCap(k, q.y(), q.z());
+  return {Eigen::Vector3d(q.x(), c.w, c.z), c.distance, c.signed_distance};
+}
+
+// ---------------------------------------------------------------------------------------------
+
+// Calls f(kernel) with the closest-point kernel (k, q_L) -> Local of the surface type, so that
+// a loop inside f is compiled once per type with the kernel inlined.
+template <typename F>
+decltype(auto) WithKernel(SurfaceType surface, F&& f) {
+  switch (surface) {
+    case SurfaceType::kPlane:
+      return f([](const Eigen::Vector2d&, const Eigen::Vector3d& q) { return ClosestPlane(q); });
+    case SurfaceType::kEllipticParaboloid:
+    case SurfaceType::kHyperbolicParaboloid:
+      return f([](const Eigen::Vector2d& k, const Eigen::Vector3d& q) {
+        return ClosestTwoCurvatures(k, q);
+      });
+    case SurfaceType::kCylindricParaboloid:
+      return f([](const Eigen::Vector2d& k, const Eigen::Vector3d& q) {
+        return ClosestCylindricParaboloid(k, q);
+      });
+    case SurfaceType::kCircularParaboloid:
+      return f([](const Eigen::Vector2d& k, const Eigen::Vector3d& q) {
+        return ClosestCircularParaboloid(k.x(), q);
+      });
+    case SurfaceType::kSphere:
+      return f([](const Eigen::Vector2d& k, const Eigen::Vector3d& q) {
+        return ClosestSphere(k.x(), q);
+      });
+    case SurfaceType::kCylinder:
+      break;
+  }
+  return f(
+      [](const Eigen::Vector2d& k, const Eigen::Vector3d& q) { return ClosestCylinder(k.y(), q); });
+}
+
+Local Closest(SurfaceType surface, const Eigen::Vector2d& k, const Eigen::Vector3d& q_L) {
+  return WithKernel(surface, [&](auto kernel) { return kernel(k, q_L); });
+}
+
+std::string VectorText(const Eigen::Vector3d& v) {
+  return "[" + internal::ToText(v.x()) + ", " + internal::ToText(v.y()) + ", " +
+         internal::ToText(v.z()) + "]";
+}
+
+// The curvature rules of Patch (patch.h), for the free functions that take k directly.
+void RequireCurvatures(SurfaceType s, const Eigen::Vector2d& k) {
+  RequireValue(std::isfinite(k.x()), "k[0]", k.x(), "must be finite (1/m)");
+  RequireValue(std::isfinite(k.y()), "k[1]", k.y(), "must be finite (1/m)");
+  const double kx = k.x();
+  const double ky = k.y();
+  bool ok = true;
+  std::string_view rule;
+  switch (s) {
+    case SurfaceType::kPlane:
+      ok = kx == 0.0 && ky == 0.0;
+      rule = "a plane has k = [0, 0]";
+      break;
+    case SurfaceType::kEllipticParaboloid:
+      ok = kx * ky > 0.0 && kx != ky;
+      rule = "an elliptic paraboloid has kx, ky of the same sign and kx != ky";
+      break;
+    case SurfaceType::kHyperbolicParaboloid:
+      ok = kx * ky < 0.0;
+      rule = "a hyperbolic paraboloid has kx, ky nonzero of opposite signs";
+      break;
+    case SurfaceType::kCylindricParaboloid:
+      ok = (kx == 0.0) != (ky == 0.0);
+      rule = "a cylindric paraboloid has exactly one zero curvature";
+      break;
+    case SurfaceType::kCircularParaboloid:
+      ok = kx == ky && kx != 0.0;
+      rule = "a circular paraboloid has kx = ky != 0";
+      break;
+    case SurfaceType::kSphere:
+      ok = kx == ky && kx != 0.0;
+      rule = "a sphere has k = (k, k), k != 0";
+      break;
+    case SurfaceType::kCylinder:
+      ok = kx == 0.0 && ky != 0.0;
+      rule = "a cylinder has k = (0, k), k != 0 (across its axis, local y)";
+      break;
+  }
+  if (!ok) {
+    ThrowInvalid("k", "[" + internal::ToText(kx) + ", " + internal::ToText(ky) + "]", rule);
+  }
+}
+
+inline void RequireFinitePoint(const Eigen::Vector3d& q, std::string_view field) {
+  if (!q.allFinite()) ThrowInvalid(field, VectorText(q), "must be finite (m)");
+}
+
+ClosestPoint ToPublic(const Local& l) { return {l.p, l.distance, l.signed_distance}; }
+
+// Applies f(index, Local) to every point, transformed to L; dispatches the kernel once.
+template <typename Point, typename F>
+void ForEachLocal(const Patch& patch, std::span<const Point> q_W, F&& f) {
+  const Eigen::Matrix3d R_LW = patch.pose().R().transpose();
+  const Eigen::Vector3d t_WL = patch.pose().t();
+  const Eigen::Vector2d k = patch.k();
+  WithKernel(patch.surface(), [&](auto kernel) {
+    for (std::size_t i = 0; i < q_W.size(); ++i) {
+      const Eigen::Vector3d p_W = q_W[i].template cast<double>();
+      if (!p_W.allFinite()) {
+        ThrowInvalid("q_W[" + std::to_string(i) + "]", VectorText(p_W),
+                     "must be finite (m); remove invalid returns first");
+      }
+      f(i, kernel(k, R_LW * (p_W - t_WL)));
+    }
+  });
+}
+
+template <typename Point>
+double Rms(const Patch& patch, std::span<const Point> q_W) {
+  RequireValue(!q_W.empty(), "q_W.size", 0, "the RMS distance needs at least one point");
+  double sum = 0.0;
+  ForEachLocal(patch, q_W, [&sum](std::size_t, const Local& l) { sum += l.distance * l.distance; });
+  return std::sqrt(sum / static_cast<double>(q_W.size()));
+}
+
+template <typename Point>
+void Signed(const Patch& patch, std::span<const Point> q_W, std::span<double> out) {
+  RequireValue(out.size() == q_W.size(), "signed_distance_m.size", out.size(),
+               "must equal q_W.size() = " + std::to_string(q_W.size()));
+  ForEachLocal(patch, q_W, [&out](std::size_t i, const Local& l) { out[i] = l.signed_distance; });
+}
+
+}  // namespace
+
+ClosestPoint ClosestPointOnSurface(SurfaceType surface, const Eigen::Vector2d& k,
+                                   const Eigen::Vector3d& q_L) {
+  RequireCurvatures(surface, k);
+  RequireFinitePoint(q_L, "q_L");
+  return ToPublic(Closest(surface, k, q_L));
+}
+
+ClosestPoint ClosestPointOnSurface(const Patch& patch, const Eigen::Vector3d& q_W) {
+  RequireFinitePoint(q_W, "q_W");
+  return ToPublic(Closest(patch.surface(), patch.k(), patch.pose().ToLocal(q_W)));
+}
+
+double DistanceToSurface(SurfaceType surface, const Eigen::Vector2d& k,
+                         const Eigen::Vector3d& q_L) {
+  return ClosestPointOnSurface(surface, k, q_L).distance_m;
+}
+
+double DistanceToSurface(const Patch& patch, const Eigen::Vector3d& q_W) {
+  return ClosestPointOnSurface(patch, q_W).distance_m;
+}
+
+double SignedDistanceToSurface(const Patch& patch, const Eigen::Vector3d& q_W) {
+  return ClosestPointOnSurface(patch, q_W).signed_distance_m;
+}
+
+double RmsDistance(const Patch& patch, std::span<const Eigen::Vector3d> q_W) {
+  return Rms(patch, q_W);
+}
+
+double RmsDistance(const Patch& patch, std::span<const Eigen::Vector3f> q_W) {
+  return Rms(patch, q_W);
+}
+
+void SignedDistances(const Patch& patch, std::span<const Eigen::Vector3d> q_W,
+                     std::span<double> signed_distance_m) {
+  Signed(patch, q_W, signed_distance_m);
+}
+
+void SignedDistances(const Patch& patch, std::span<const Eigen::Vector3f> q_W,
+                     std::span<double> signed_distance_m) {
+  Signed(patch, q_W, signed_distance_m);
+}
+
+}  // namespace foothold
