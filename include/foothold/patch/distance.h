@@ -15,10 +15,16 @@
 // field; Patch::NormalLocal), negative on the other; formally sign((q - p) . n(p)) times the
 // distance, with zero counted as positive. For a paraboloid this is the sign of qz - zl(qx, qy).
 //
-// The closest point is the global minimiser. Where it is not unique (a point on the axis of a
-// circular paraboloid or sphere beyond the centre of curvature, the centre itself, a point on a
-// symmetry plane beyond the osculating centre) one of the minimisers is returned: the one with
-// x >= 0, or y >= 0 where x is fixed (documented per case in distance.cpp).
+// The closest point is the global minimiser. Where it is not unique, one minimiser is returned,
+// chosen so that the coordinate that leaves the symmetry plane is positive:
+//  - a query on the axis of a circular paraboloid beyond its centre of curvature (a circle of
+//    minimisers): the one in the +x direction;
+//  - a query on a paraboloid's symmetry plane x = 0 (y = 0) beyond the osculating centre of the
+//    section across it (two mirror minimisers): the one with x > 0 (y > 0);
+//  - a query on a sphere's or cylinder's axis beyond the rim plane: the rim point at +x (+y);
+//  - a query at the centre of a sphere or on a cylinder's axis line (all cap points equidistant):
+//    the apex (resp. the point of the apex line with the query's x).
+// All functions are pure and thread-safe.
 #pragma once
 
 #include <span>
