@@ -52,9 +52,14 @@ struct Local {
 
 template <int N>
 struct Curved {
-  std::array<double, N> k;  // curvatures (1/m)
-  std::array<double, N> a;  // the query's coordinates, >= 0 (m)
-  double qz;                // the query's height (m)
+  Curved(const std::array<double, N>& k_in, const std::array<double, N>& a_in, double qz_in)
+      : k(k_in), a(a_in), qz(qz_in) {
+    for (int i = 0; i < N; ++i) pole[i] = -1.0 / k[i];
+  }
+  std::array<double, N> k;     // curvatures (1/m), nonzero
+  std::array<double, N> a;     // the query's coordinates, >= 0 (m)
+  double qz;                   // the query's height (m)
+  std::array<double, N> pole;  // -1/k_i, where 1 + lambda k_i = 0
 };
 
 // g, g' and g'' of (B), (C) at lambda, skipping term `skip` (-1: none), and the distance in
@@ -82,7 +87,7 @@ inline GValues EvaluateG(const Curved<N>& c, double lambda, int skip) {
     sum += kx * x;                   // k a^2 / s^2
     dsum += t;
     d2sum += t * c.k[i] * inv;  // k^3 a^2 / s^4
-    pole_distance = std::min(pole_distance, std::abs(s / c.k[i]));
+    pole_distance = std::min(pole_distance, std::abs(lambda - c.pole[i]));
   }
   return {c.qz + lambda - 0.5 * sum, 1.0 + dsum, -3.0 * d2sum, pole_distance};
 }
@@ -199,16 +204,16 @@ std::array<double, N> SolveCurved(const Curved<N>& c) {
   if (g0 > 0.0) {
     lo = -h;
     for (int i = 0; i < N; ++i) {
-      if (c.k[i] > 0.0 && -1.0 / c.k[i] >= lo) {  // a pole wins a tie (never evaluated)
-        lo = -1.0 / c.k[i];
+      if (c.k[i] > 0.0 && c.pole[i] >= lo) {  // a pole wins a tie (never evaluated)
+        lo = c.pole[i];
         pole = i;
       }
     }
   } else {
     hi = h;
     for (int i = 0; i < N; ++i) {
-      if (c.k[i] < 0.0 && -1.0 / c.k[i] <= hi) {
-        hi = -1.0 / c.k[i];
+      if (c.k[i] < 0.0 && c.pole[i] <= hi) {
+        hi = c.pole[i];
         pole = i;
       }
     }
@@ -298,7 +303,7 @@ Local ClosestPlane(const Eigen::Vector3d& q) {
 
 // Elliptic and hyperbolic paraboloids: both curvatures nonzero and distinct.
 Local ClosestTwoCurvatures(const Eigen::Vector2d& k, const Eigen::Vector3d& q) {
-  const Curved<2> c{{k.x(), k.y()}, {std::abs(q.x()), std::abs(q.y())}, q.z()};
+  const Curved<2> c({k.x(), k.y()}, {std::abs(q.x()), std::abs(q.y())}, q.z());
   const std::array<double, 2> x = SolveCurved<2>(c);
   const Eigen::Vector3d p(std::copysign(x[0], q.x()), std::copysign(x[1], q.y()),
                           Height<2>(c.k, x));
@@ -308,7 +313,7 @@ Local ClosestTwoCurvatures(const Eigen::Vector2d& k, const Eigen::Vector3d& q) {
 // Cylindric paraboloid: one curvature zero, the other coordinate is a straight line.
 Local ClosestCylindricParaboloid(const Eigen::Vector2d& k, const Eigen::Vector3d& q) {
   const int i = k.x() != 0.0 ? 0 : 1;
-  const Curved<1> c{{k[i]}, {std::abs(q[i])}, q.z()};
+  const Curved<1> c({k[i]}, {std::abs(q[i])}, q.z());
   const std::array<double, 1> x = SolveCurved<1>(c);
   Eigen::Vector3d p(q.x(), q.y(), Height<1>(c.k, x));
   p[i] = std::copysign(x[0], q[i]);
@@ -320,7 +325,7 @@ Local ClosestCylindricParaboloid(const Eigen::Vector2d& k, const Eigen::Vector3d
 // the centre of curvature every direction is a minimiser; we take +x.
 Local ClosestCircularParaboloid(double k, const Eigen::Vector3d& q) {
   const double r = std::sqrt(q.x() * q.x() + q.y() * q.y());
-  const Curved<1> c{{k}, {r}, q.z()};
+  const Curved<1> c({k}, {r}, q.z());
   const std::array<double, 1> rho = SolveCurved<1>(c);
   const Eigen::Vector2d dir =
       r > 0.0 ? Eigen::Vector2d(q.x() / r, q.y() / r) : Eigen::Vector2d(1.0, 0.0);
