@@ -88,7 +88,30 @@ Boundary Boundary::FromParameters(BoundaryType type, std::span<const double> d,
   Boundary b(type);
   b.count_ = expected;
   std::copy(d.begin(), d.end(), b.d_.begin());
+  b.CacheCorners();
   return b;
+}
+
+void Boundary::CacheCorners() {
+  if (type_ == BoundaryType::kRectangle) {
+    corners_ = {Eigen::Vector2d(d_[0], d_[1]), Eigen::Vector2d(-d_[0], d_[1]),
+                Eigen::Vector2d(-d_[0], -d_[1]), Eigen::Vector2d(d_[0], -d_[1])};
+  } else if (type_ == BoundaryType::kQuad) {
+    const double g = d_[4];
+    const double angles[4] = {g, M_PI - g, M_PI + g, -g};
+    for (std::size_t i = 0; i < 4; ++i) {
+      corners_[i] = d_[i] * Eigen::Vector2d(std::cos(angles[i]), std::sin(angles[i]));
+    }
+  } else {
+    return;
+  }
+  // Outward unit normal n_i of edge i (from corner i to i + 1, counter-clockwise) and its line's
+  // offset b_i, so that n_i . u - b_i is the signed distance from u to the edge's line.
+  for (std::size_t i = 0; i < 4; ++i) {
+    const Eigen::Vector2d e = corners_[(i + 1) % 4] - corners_[i];
+    edge_normals_[i] = Eigen::Vector2d(e.y(), -e.x()) / e.norm();
+    edge_offsets_[i] = edge_normals_[i].dot(corners_[i]);
+  }
 }
 
 double Boundary::Implicit(const Eigen::Vector2d& u) const {
@@ -100,11 +123,9 @@ double Boundary::Implicit(const Eigen::Vector2d& u) const {
     case BoundaryType::kRectangle:
       return std::max(std::abs(u.x()) - d_[0], std::abs(u.y()) - d_[1]);
     case BoundaryType::kQuad: {
-      const std::vector<Eigen::Vector2d> v = Vertices();
       double worst = -std::numeric_limits<double>::infinity();
       for (std::size_t i = 0; i < 4; ++i) {
-        const Eigen::Vector2d e = v[(i + 1) % 4] - v[i];
-        worst = std::max(worst, Cross(e, v[i] - u) / e.norm());
+        worst = std::max(worst, edge_normals_[i].dot(u) - edge_offsets_[i]);
       }
       return worst;
     }
@@ -117,19 +138,8 @@ bool Boundary::Contains(const Eigen::Vector2d& u, double tolerance) const {
 }
 
 std::vector<Eigen::Vector2d> Boundary::Vertices() const {
-  if (type_ == BoundaryType::kRectangle) {
-    return {{d_[0], d_[1]}, {-d_[0], d_[1]}, {-d_[0], -d_[1]}, {d_[0], -d_[1]}};
-  }
-  if (type_ == BoundaryType::kQuad) {
-    const double g = d_[4];
-    const double angles[4] = {g, M_PI - g, M_PI + g, -g};
-    std::vector<Eigen::Vector2d> v(4);
-    for (std::size_t i = 0; i < 4; ++i) {
-      v[i] = d_[i] * Eigen::Vector2d(std::cos(angles[i]), std::sin(angles[i]));
-    }
-    return v;
-  }
-  return {};
+  if (!IsPolygon()) return {};
+  return {corners_.begin(), corners_.end()};
 }
 
 double Boundary::Area() const {

@@ -74,14 +74,22 @@ class Boundary {
   /// @throws std::invalid_argument if n < 3.
   std::vector<Eigen::Vector2d> SamplePerimeter(int n) const;
 
-  bool operator==(const Boundary& other) const = default;
+  /// Same type and parameters.
+  bool operator==(const Boundary& other) const {
+    return type_ == other.type_ && count_ == other.count_ && d_ == other.d_;
+  }
 
  private:
   explicit Boundary(BoundaryType type);
+  void CacheCorners();
 
   BoundaryType type_;
   std::array<double, 5> d_{};
   std::size_t count_ = 0;
+  // Derived from d_ (polygons only): corners, outward unit edge normals and edge-line offsets.
+  std::array<Eigen::Vector2d, 4> corners_{};
+  std::array<Eigen::Vector2d, 4> edge_normals_{};
+  std::array<double, 4> edge_offsets_{};
 };
 
 }  // namespace foothold
