@@ -1,5 +1,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# Debian's VTK (pulled in by PCL io) names MPI::MPI_C in its link interface without finding MPI;
+# an empty stand-in lets targets link PCL when MPI is not installed.
+if(NOT TARGET MPI::MPI_C)
+  add_library(MPI::MPI_C INTERFACE IMPORTED)
+endif()
 find_package(PCL 1.10 QUIET COMPONENTS common io)
 
 set(FOOTHOLD_REAL_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data/real" CACHE PATH

@@ -1,0 +1,76 @@
+// Radius neighborhoods of a point cloud: the point sets that patches are fitted to.
+//
+// A neighborhood N(c, r) is the set of indices i of valid points p_i of the cloud (all three
+// coordinates finite; NaN marks an invalid return) with
+//     |p_i - c|^2 <= r^2,
+// computed in double from the cloud's float coordinates, summed in the order x, y, z. Every
+// search method returns exactly this set, as indices into PointCloud::points, in increasing
+// order, so the methods are interchangeable.
+//
+// Methods:
+//  - k-d tree (nanoflann) over the valid points: any cloud.
+//  - image window: organized clouds from a pinhole camera (a depth camera or a stereo rig).
+//    The cloud's camera is estimated once (its optical axes and inverse intrinsics, see
+//    src/fitting/pinhole_window.h); a query scans only the pixel window that provably holds
+//    every point of the ball (derived from the ball's tangent planes through the camera centre,
+//    the smallest depth in the cloud and the model error measured over the whole cloud), plus a
+//    short list of valid points the model does not fit (such as (0, 0, 0) returns). It costs
+//    O(window area) instead of a tree walk.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "foothold/io/point_cloud.h"
+
+namespace foothold {
+
+enum class NeighborhoodSearch {
+  kAuto,         ///< The image window when the cloud is an organized pinhole image, else k-d tree.
+  kKdTree,       ///< Always the k-d tree.
+  kImageWindow,  ///< Always the image window; the cloud must be an organized pinhole image.
+};
+
+/// A radius-search index over one cloud, built once and queried many times.
+/// The index copies what it needs: the cloud may change or be destroyed afterwards (the indices
+/// it returns refer to the cloud as it was). Queries are const and safe from several threads.
+/// A moved-from index may only be assigned to or destroyed.
+class NeighborhoodIndex {
+ public:
+  /// Builds the index with `method`.
+  /// @throws std::invalid_argument for kImageWindow on a cloud that is not organized, whose
+  ///     width x height is not its size, or that is not a pinhole image (the message says
+  ///     which), and for a cloud of 2^32 points or more.
+  explicit NeighborhoodIndex(const PointCloud& cloud,
+                             NeighborhoodSearch method = NeighborhoodSearch::kAuto);
+  ~NeighborhoodIndex();
+  NeighborhoodIndex(NeighborhoodIndex&&) noexcept;
+  NeighborhoodIndex& operator=(NeighborhoodIndex&&) noexcept;
+
+  /// N(center_W, radius_m): indices of the valid points within radius_m (m) of center_W (m, in
+  /// the cloud's frame), increasing.
+  /// @throws std::invalid_argument unless center_W is finite and 0 <= radius_m < inf.
+  std::vector<std::size_t> Radius(const Eigen::Vector3d& center_W, double radius_m) const;
+
+  /// The same into `indices` (cleared first; its capacity is reused, so a caller that keeps the
+  /// vector between queries allocates nothing once it is large enough).
+  /// @throws std::invalid_argument as above, or if `indices` is null.
+  void Radius(const Eigen::Vector3d& center_W, double radius_m,
+              std::vector<std::size_t>* indices) const;
+
+  /// The method in use: kKdTree or kImageWindow (never kAuto).
+  NeighborhoodSearch method() const;
+  /// The number of valid points (searchable).
+  std::size_t valid_count() const;
+  /// The number of points of the cloud (valid or not).
+  std::size_t cloud_size() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace foothold

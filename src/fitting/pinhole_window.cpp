@@ -1,0 +1,272 @@
+#include "fitting/pinhole_window.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Dense>
+
+#include "fitting/radius_predicate.h"
+
+namespace foothold::internal {
+namespace {
+
+// A cloud is a pinhole image when at most this fraction of its valid points is off the model.
+constexpr double kMaxExceptionFraction = 0.05;
+// A point fits (M1) when its residual is at most this many pixels.
+constexpr double kInlierPixels = 0.5;
+// Points used for the homogeneous camera-axes fit (a uniform stride through the valid points).
+constexpr std::size_t kAxesFitPoints = 20000;
+
+struct Candidate {
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d Q = Eigen::Matrix3d::Identity();
+  Eigen::Matrix2d A = Eigen::Matrix2d::Zero();  // zero until a fit succeeds
+  Eigen::Vector2d b = Eigen::Vector2d::Zero();
+  Eigen::Vector2d h0 = Eigen::Vector2d::Zero();
+  double eps = 0.0;
+  double z_min = 0.0;
+  std::vector<char> inlier;  // per valid point
+  std::size_t exceptions = 0;
+};
+
+// The camera axes: M minimizing sum |p^ x M h|^2 with |M|_F = 1 (p^ the unit ray, h the
+// normalized homogeneous pixel). Since p^ x M h = [p^]x (h^T (x) I) vec(M), the normal matrix is
+// sum (h h^T) (x) (I - p^ p^T). M = Q U (QR, U upper triangular like K^-1) gives the axes Q.
+Eigen::Matrix3d CameraAxes(const std::vector<Eigen::Vector3f>& points,
+                           const std::vector<std::size_t>& valid, const Eigen::Vector3d& origin,
+                           int width, int height) {
+  Eigen::Matrix<double, 9, 9> S = Eigen::Matrix<double, 9, 9>::Zero();
+  const std::size_t stride = std::max<std::size_t>(1, valid.size() / kAxesFitPoints);
+  const double scale = std::max(width, height);
+  for (std::size_t k = 0; k < valid.size(); k += stride) {
+    const std::size_t i = valid[k];
+    const Eigen::Vector3d d = points[i].cast<double>() - origin;
+    const double n = d.norm();
+    if (!(n > 0.0)) continue;
+    const Eigen::Vector3d u = d / n;
+    const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - u * u.transpose();
+    const Eigen::Vector3d h((static_cast<double>(i % width) - 0.5 * width) / scale,
+                            (static_cast<double>(i / width) - 0.5 * height) / scale, 1.0);
+    for (int a = 0; a < 3; ++a) {
+      for (int c = 0; c < 3; ++c) S.block<3, 3>(3 * a, 3 * c) += h(a) * h(c) * P;
+    }
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> eig(S);
+  const Eigen::Matrix<double, 9, 1> v = eig.eigenvectors().col(0);
+  Eigen::Matrix3d M;
+  for (int c = 0; c < 3; ++c) M.col(c) = v.segment<3>(3 * c);
+  Eigen::HouseholderQR<Eigen::Matrix3d> qr(M);
+  return qr.householderQ();
+}
+
+// Fits (M1) in the frame (origin, Q) and measures (M2).
+Candidate FitModel(const std::vector<Eigen::Vector3f>& points,
+                   const std::vector<std::size_t>& valid, const Eigen::Vector3d& origin,
+                   Eigen::Matrix3d Q, int width, int height) {
+  Candidate c;
+  c.origin = origin;
+  c.h0 = Eigen::Vector2d(0.5 * width, 0.5 * height);
+  const std::size_t n = valid.size();
+  std::vector<Eigen::Vector3d> q(n);
+  std::size_t negative = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    q[k] = Q.transpose() * (points[valid[k]].cast<double>() - origin);
+    if (q[k].z() < 0.0) ++negative;
+  }
+  if (2 * negative > n) {
+    Q.col(2) = -Q.col(2);  // the optical axis must point at the scene (a reflection is fine)
+    for (Eigen::Vector3d& v : q) v.z() = -v.z();
+  }
+  c.Q = Q;
+  c.inlier.assign(n, 0);
+  for (std::size_t k = 0; k < n; ++k) c.inlier[k] = q[k].z() > 0.0 ? 1 : 0;
+
+  std::vector<double> residual(n, std::numeric_limits<double>::infinity());
+  for (int pass = 0; pass < 3; ++pass) {
+    Eigen::Matrix3d N = Eigen::Matrix3d::Zero();
+    Eigen::Matrix<double, 3, 2> rhs = Eigen::Matrix<double, 3, 2>::Zero();
+    std::size_t used = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!c.inlier[k]) continue;
+      const std::size_t i = valid[k];
+      const Eigen::Vector3d g(static_cast<double>(i % width) - c.h0.x(),
+                              static_cast<double>(i / width) - c.h0.y(), 1.0);
+      const Eigen::Vector2d m(q[k].x() / q[k].z(), q[k].y() / q[k].z());
+      N += g * g.transpose();
+      rhs += g * m.transpose();
+      ++used;
+    }
+    if (used < 3) break;
+    const Eigen::Matrix<double, 3, 2> X = N.ldlt().solve(rhs);  // rows: d/dcol, d/drow, offset
+    c.A = X.topRows<2>().transpose();
+    c.b = X.row(2).transpose();
+    const double pixel = Eigen::JacobiSVD<Eigen::Matrix2d>(c.A).singularValues()(1);
+    const double tolerance = kInlierPixels * pixel;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!(q[k].z() > 0.0)) {
+        c.inlier[k] = 0;
+        continue;
+      }
+      const std::size_t i = valid[k];
+      const Eigen::Vector2d g(static_cast<double>(i % width) - c.h0.x(),
+                              static_cast<double>(i / width) - c.h0.y());
+      const Eigen::Vector2d m(q[k].x() / q[k].z(), q[k].y() / q[k].z());
+      residual[k] = (m - c.A * g - c.b).cwiseAbs().maxCoeff();
+      c.inlier[k] = residual[k] <= tolerance ? 1 : 0;
+    }
+  }
+  c.eps = 0.0;
+  c.z_min = std::numeric_limits<double>::infinity();
+  c.exceptions = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (c.inlier[k]) {
+      c.eps = std::max(c.eps, residual[k]);
+      c.z_min = std::min(c.z_min, q[k].z());
+    } else {
+      ++c.exceptions;
+    }
+  }
+  return c;
+}
+
+// The range of x/z over the fitting points of the ball: (B1) intersected with the corner bound.
+void RatioRange(double qx, double qz, double r, double za, double zb, double* lo, double* hi) {
+  *lo = std::min((qx - r) / za, (qx - r) / zb);
+  *hi = std::max((qx + r) / za, (qx + r) / zb);
+  if (qz > r) {
+    const double den = qz * qz - r * r;
+    const double root = std::sqrt(std::max(0.0, qx * qx + qz * qz - r * r));
+    *lo = std::max(*lo, (qx * qz - r * root) / den);
+    *hi = std::min(*hi, (qx * qz + r * root) / den);
+  }
+}
+
+}  // namespace
+
+std::optional<PinholeWindow> PinholeWindow::Build(const PointCloud& cloud, std::string* why) {
+  if (!cloud.IsOrganized()) {
+    *why = "the cloud is not organized (height = 1)";
+    return std::nullopt;
+  }
+  if (static_cast<std::size_t>(cloud.width) * cloud.height != cloud.points.size()) {
+    *why = "width x height does not match the point count";
+    return std::nullopt;
+  }
+  const int width = static_cast<int>(cloud.width);
+  const int height = static_cast<int>(cloud.height);
+  std::vector<std::size_t> valid;
+  valid.reserve(cloud.points.size());
+  for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+    if (IsValidPoint(cloud.points[i])) valid.push_back(i);
+  }
+  if (valid.size() < 100) {
+    *why = "fewer than 100 valid points to estimate the camera";
+    return std::nullopt;
+  }
+
+  std::vector<Eigen::Vector3d> origins = {Eigen::Vector3d::Zero()};
+  if (cloud.has_viewpoint && cloud.sensor_origin.norm() > 0.0) {
+    origins.push_back(cloud.sensor_origin);
+  }
+  std::optional<Candidate> best;
+  for (const Eigen::Vector3d& origin : origins) {
+    const Eigen::Matrix3d Q = CameraAxes(cloud.points, valid, origin, width, height);
+    Candidate c = FitModel(cloud.points, valid, origin, Q, width, height);
+    if (!best || c.exceptions < best->exceptions) best = std::move(c);
+  }
+  const double exception_fraction =
+      static_cast<double>(best->exceptions) / static_cast<double>(valid.size());
+  const double det = best->A.determinant();
+  if (!(exception_fraction <= kMaxExceptionFraction) || !std::isfinite(det) || det == 0.0) {
+    *why = "the cloud is not a pinhole image: " + std::to_string(best->exceptions) + " of " +
+           std::to_string(valid.size()) + " valid points are off the camera model";
+    return std::nullopt;
+  }
+
+  PinholeWindow w;
+  w.width_ = width;
+  w.height_ = height;
+  w.valid_count_ = valid.size();
+  w.origin_ = best->origin;
+  w.Q_ = best->Q;
+  w.A_ = best->A;
+  w.A_inv_ = best->A.inverse();
+  w.b_ = best->b;
+  w.h0_ = best->h0;
+  w.eps_ = best->eps;
+  w.z_min_ = best->z_min;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  w.grid_.assign(cloud.points.size(), Eigen::Vector3f::Constant(nan));
+  for (std::size_t k = 0; k < valid.size(); ++k) {
+    const std::size_t i = valid[k];
+    if (best->inlier[k]) {
+      w.grid_[i] = cloud.points[i];
+    } else {
+      w.exceptions_.push_back(i);
+      w.exception_points_.push_back(cloud.points[i]);
+    }
+  }
+  return w;
+}
+
+void PinholeWindow::Radius(const Eigen::Vector3d& center, double radius_m,
+                           std::vector<std::size_t>* out) const {
+  const double r = radius_m;
+  const double r2 = r * r;
+  const std::size_t first = out->size();
+  const Eigen::Vector3d qc = Q_.transpose() * (center - origin_);
+  const double za = std::max(z_min_, qc.z() - r);
+  const double zb = qc.z() + r;
+  if (za <= zb) {
+    Eigen::Vector2d lo;
+    Eigen::Vector2d hi;
+    RatioRange(qc.x(), qc.z(), r, za, zb, &lo.x(), &hi.x());
+    RatioRange(qc.y(), qc.z(), r, za, zb, &lo.y(), &hi.y());
+    lo.array() -= eps_;
+    hi.array() += eps_;
+    double col_lo = std::numeric_limits<double>::infinity();
+    double col_hi = -col_lo;
+    double row_lo = col_lo;
+    double row_hi = -col_lo;
+    for (int corner = 0; corner < 4; ++corner) {
+      const Eigen::Vector2d m((corner & 1) ? hi.x() : lo.x(), (corner & 2) ? hi.y() : lo.y());
+      const Eigen::Vector2d h = h0_ + A_inv_ * (m - b_);
+      col_lo = std::min(col_lo, h.x());
+      col_hi = std::max(col_hi, h.x());
+      row_lo = std::min(row_lo, h.y());
+      row_hi = std::max(row_hi, h.y());
+    }
+    // Widen by one pixel and clamp to the image; a NaN or huge bound (from a huge radius) opens
+    // the window to the image edge, and a window entirely off the image scans nothing.
+    const auto first_index = [](double v, int size) {
+      if (!(v >= 1.0)) return 0;
+      return v > size ? size : static_cast<int>(std::floor(v)) - 1;
+    };
+    const auto last_index = [](double v, int size) {
+      if (!(v <= size - 2.0)) return size - 1;
+      return v < -1.0 ? -1 : static_cast<int>(std::ceil(v)) + 1;
+    };
+    const int c0 = first_index(col_lo, width_);
+    const int c1 = last_index(col_hi, width_);
+    const int r0 = first_index(row_lo, height_);
+    const int r1 = last_index(row_hi, height_);
+    for (int row = r0; row <= r1; ++row) {
+      const std::size_t base = static_cast<std::size_t>(row) * static_cast<std::size_t>(width_);
+      for (int col = c0; col <= c1; ++col) {
+        const std::size_t i = base + static_cast<std::size_t>(col);
+        if (WithinRadius(grid_[i], center, r2)) out->push_back(i);
+      }
+    }
+  }
+  if (!exceptions_.empty()) {
+    const std::size_t middle = out->size();
+    for (std::size_t k = 0; k < exceptions_.size(); ++k) {
+      if (WithinRadius(exception_points_[k], center, r2)) out->push_back(exceptions_[k]);
+    }
+    std::inplace_merge(out->begin() + static_cast<std::ptrdiff_t>(first),
+                       out->begin() + static_cast<std::ptrdiff_t>(middle), out->end());
+  }
+}
+
+}  // namespace foothold::internal

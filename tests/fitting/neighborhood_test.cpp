@@ -1,0 +1,250 @@
+#include "foothold/fitting/neighborhood.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <stdexcept>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <Eigen/Geometry>
+
+#include "support/depth_camera_sim.h"
+
+namespace foothold {
+namespace {
+
+// The definition, written out independently: valid points with |p - c|^2 <= r^2 in double.
+std::vector<std::size_t> BruteForce(const PointCloud& cloud, const Eigen::Vector3d& c, double r) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+    const Eigen::Vector3f& p = cloud.points[i];
+    if (!(std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z()))) continue;
+    const double dx = double(p.x()) - c.x();
+    const double dy = double(p.y()) - c.y();
+    const double dz = double(p.z()) - c.z();
+    if (dx * dx + dy * dy + dz * dz <= r * r) out.push_back(i);
+  }
+  return out;
+}
+
+PointCloud RandomCloud(std::size_t n, double nan_fraction, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  PointCloud cloud;
+  cloud.points.resize(n);
+  cloud.width = static_cast<std::uint32_t>(n);
+  cloud.height = 1;
+  for (Eigen::Vector3f& p : cloud.points) {
+    p = Eigen::Vector3f(float(u(rng)), float(u(rng)), float(0.3 * u(rng)));
+    if (unit(rng) < nan_fraction) p.y() = std::numeric_limits<float>::quiet_NaN();
+  }
+  // Exact duplicates and points exactly on a query sphere.
+  for (std::size_t i = 0; i + 1 < n; i += 97) cloud.points[i + 1] = cloud.points[i];
+  return cloud;
+}
+
+PointCloud SimulatedCloud(std::uint64_t seed) {
+  return test::RenderDepth(test::SimCamera{}, test::DefaultScene(), 0.05, 0.002, seed);
+}
+
+// Seeds on valid pixels of an organized cloud, plus centres off the cloud.
+std::vector<Eigen::Vector3d> QueryCentres(const PointCloud& cloud, int count,
+                                          std::mt19937_64& rng) {
+  std::vector<Eigen::Vector3d> centres;
+  std::uniform_int_distribution<std::size_t> pick(0, cloud.points.size() - 1);
+  std::uniform_real_distribution<double> u(-0.2, 0.2);
+  while (static_cast<int>(centres.size()) < count) {
+    const Eigen::Vector3f& p = cloud.points[pick(rng)];
+    if (!std::isfinite(p.x())) continue;
+    Eigen::Vector3d c = p.cast<double>();
+    if (centres.size() % 3 == 1) c += Eigen::Vector3d(u(rng), u(rng), u(rng));  // off-surface
+    centres.push_back(c);
+  }
+  return centres;
+}
+
+TEST(NeighborhoodIndex, KdTreeMatchesBruteForceOnRandomClouds) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.2, 1.2);
+  std::uniform_real_distribution<double> radius(0.0, 0.6);
+  int nonempty = 0;
+  for (std::size_t n : {0u, 1u, 5u, 200u, 3000u}) {
+    const PointCloud cloud = RandomCloud(n, 0.1, rng);
+    const NeighborhoodIndex index(cloud);
+    EXPECT_EQ(index.method(), NeighborhoodSearch::kKdTree);
+    EXPECT_EQ(index.cloud_size(), n);
+    for (int q = 0; q < 200; ++q) {
+      Eigen::Vector3d c(u(rng), u(rng), 0.3 * u(rng));
+      if (n > 0 && q % 4 == 0 && std::isfinite(cloud.points[q % n].y())) {
+        c = cloud.points[q % n].cast<double>();  // the seed itself must be in its neighborhood
+      }
+      const double r = q % 50 == 0 ? 0.0 : (q % 50 == 1 ? 10.0 : radius(rng));
+      const std::vector<std::size_t> expected = BruteForce(cloud, c, r);
+      ASSERT_EQ(index.Radius(c, r), expected) << "n " << n << " query " << q;
+      nonempty += !expected.empty();
+    }
+  }
+  EXPECT_GT(nonempty, 400);
+}
+
+TEST(NeighborhoodIndex, PointsExactlyOnTheSphereAreIncluded) {
+  PointCloud cloud;
+  cloud.points = {Eigen::Vector3f(0.5f, 0.0f, 0.0f), Eigen::Vector3f(0.0f, -0.25f, 0.0f),
+                  Eigen::Vector3f(0.0f, 0.0f, 0.5000001f)};
+  cloud.width = 3;
+  const NeighborhoodIndex index(cloud);
+  EXPECT_EQ(index.Radius(Eigen::Vector3d::Zero(), 0.5), (std::vector<std::size_t>{0, 1}));
+  EXPECT_EQ(index.Radius(Eigen::Vector3d(0.0, -0.25, 0.0), 0.0), (std::vector<std::size_t>{1}));
+}
+
+TEST(NeighborhoodIndex, ImageWindowEqualsKdTreeOnSimulatedDepthImages) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> radius(0.01, 0.3);
+  for (std::uint64_t seed : {1u, 2u}) {
+    const PointCloud cloud = SimulatedCloud(seed);
+    const NeighborhoodIndex window(cloud);
+    const NeighborhoodIndex tree(cloud, NeighborhoodSearch::kKdTree);
+    ASSERT_EQ(window.method(), NeighborhoodSearch::kImageWindow);
+    ASSERT_EQ(window.valid_count(), tree.valid_count());
+    std::size_t total = 0;
+    std::vector<std::size_t> a;
+    std::vector<std::size_t> b;
+    for (const Eigen::Vector3d& c : QueryCentres(cloud, 150, rng)) {
+      const double r = total % 7 == 0 ? 0.11 : radius(rng);
+      window.Radius(c, r, &a);
+      tree.Radius(c, r, &b);
+      ASSERT_EQ(a, b) << "centre " << c.transpose() << " r " << r;
+      total += a.size();
+    }
+    EXPECT_GT(total, 150u * 1000u);  // the neighborhoods are big, not trivially empty
+  }
+}
+
+TEST(NeighborhoodIndex, ImageWindowMatchesBruteForceNearAndBehindTheCamera) {
+  const PointCloud cloud = SimulatedCloud(3);
+  const NeighborhoodIndex window(cloud, NeighborhoodSearch::kImageWindow);
+  // Balls containing the camera centre, reaching behind it, wider than the view, far away.
+  const std::vector<std::pair<Eigen::Vector3d, double>> queries = {
+      {Eigen::Vector3d(0.0, 0.0, 0.0), 1.0},  {Eigen::Vector3d(0.0, 0.0, -0.5), 1.3},
+      {Eigen::Vector3d(0.0, 0.3, 0.6), 0.7},  {Eigen::Vector3d(0.0, 0.0, 1.0), 5.0},
+      {Eigen::Vector3d(0.0, 0.0, -3.0), 0.5}, {Eigen::Vector3d(30.0, 0.0, 1.0), 0.5},
+      {Eigen::Vector3d(0.1, 0.6, 0.9), 0.0},  {Eigen::Vector3d(0.0, 0.0, 1.0), 1e200}};
+  for (const auto& [c, r] : queries) {
+    EXPECT_EQ(window.Radius(c, r), BruteForce(cloud, c, r)) << c.transpose() << " r " << r;
+  }
+  std::mt19937_64 rng(5);
+  for (const Eigen::Vector3d& c : QueryCentres(cloud, 12, rng)) {
+    EXPECT_EQ(window.Radius(c, 0.11), BruteForce(cloud, c, 0.11));
+  }
+}
+
+TEST(NeighborhoodIndex, ImageWindowFindsTheCameraInAMovedCloud) {
+  const PointCloud camera = SimulatedCloud(4);
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(2.0, Eigen::Vector3d(0.3, -1.0, 0.5).normalized()).toRotationMatrix();
+  // (a) Rotated about the camera centre (an IMU-levelled frame): no viewpoint needed.
+  // (b) Moved to a world frame, with the sensor pose as the PCD viewpoint.
+  // (c) The same with the stored orientation wrong (only the origin is used).
+  PointCloud rotated = test::TransformCloud(camera, R, Eigen::Vector3d::Zero());
+  PointCloud world = test::TransformCloud(camera, R, Eigen::Vector3d(1.0, -2.0, 0.7));
+  world.has_viewpoint = true;
+  world.sensor_origin = Eigen::Vector3d(1.0, -2.0, 0.7);
+  world.sensor_orientation = Eigen::Quaterniond(R);
+  PointCloud wrong = world;
+  wrong.sensor_orientation = Eigen::Quaterniond(0.0, 1.0, 0.0, 0.0);
+  std::mt19937_64 rng(8);
+  for (const PointCloud* cloud : {&rotated, &world, &wrong}) {
+    const NeighborhoodIndex window(*cloud);
+    const NeighborhoodIndex tree(*cloud, NeighborhoodSearch::kKdTree);
+    ASSERT_EQ(window.method(), NeighborhoodSearch::kImageWindow);
+    for (const Eigen::Vector3d& c : QueryCentres(*cloud, 40, rng)) {
+      ASSERT_EQ(window.Radius(c, 0.11), tree.Radius(c, 0.11));
+    }
+  }
+}
+
+TEST(NeighborhoodIndex, ZeroReturnsAreCheckedOutsideTheWindow) {
+  // Some sensors store invalid returns as (0, 0, 0): valid points that no pixel ray explains.
+  PointCloud cloud = SimulatedCloud(5);
+  for (std::size_t i = 0; i < cloud.points.size(); i += 1009) cloud.points[i].setZero();
+  const NeighborhoodIndex window(cloud);
+  ASSERT_EQ(window.method(), NeighborhoodSearch::kImageWindow);
+  const std::vector<std::size_t> at_origin = window.Radius(Eigen::Vector3d::Zero(), 0.05);
+  EXPECT_EQ(at_origin, BruteForce(cloud, Eigen::Vector3d::Zero(), 0.05));
+  EXPECT_GT(at_origin.size(), 100u);
+  EXPECT_EQ(window.Radius(Eigen::Vector3d(0, 0.2, 0.5), 0.9),
+            BruteForce(cloud, Eigen::Vector3d(0, 0.2, 0.5), 0.9));
+}
+
+TEST(NeighborhoodIndex, ShuffledOrganizedCloudIsNotAPinholeImage) {
+  PointCloud cloud = SimulatedCloud(6);
+  std::mt19937_64 rng(2);
+  std::shuffle(cloud.points.begin(), cloud.points.end(), rng);
+  const NeighborhoodIndex automatic(cloud);
+  EXPECT_EQ(automatic.method(), NeighborhoodSearch::kKdTree);
+  EXPECT_THROW(NeighborhoodIndex(cloud, NeighborhoodSearch::kImageWindow), std::invalid_argument);
+  const Eigen::Vector3d c =
+      cloud
+          .points[std::find_if(cloud.points.begin(), cloud.points.end(),
+                               [](const Eigen::Vector3f& p) { return std::isfinite(p.x()); }) -
+                  cloud.points.begin()]
+          .cast<double>();
+  EXPECT_EQ(automatic.Radius(c, 0.11), BruteForce(cloud, c, 0.11));
+}
+
+TEST(NeighborhoodIndex, ImageWindowRejectsUnorganizedAndMisshapenClouds) {
+  std::mt19937_64 rng(1);
+  PointCloud cloud = RandomCloud(500, 0.0, rng);
+  try {
+    NeighborhoodIndex index(cloud, NeighborhoodSearch::kImageWindow);
+    ADD_FAILURE() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("not organized"), std::string::npos) << e.what();
+  }
+  cloud.width = 20;
+  cloud.height = 30;  // 600 != 500
+  EXPECT_THROW(NeighborhoodIndex(cloud, NeighborhoodSearch::kImageWindow), std::invalid_argument);
+  EXPECT_EQ(NeighborhoodIndex(cloud).method(), NeighborhoodSearch::kKdTree);
+}
+
+TEST(NeighborhoodIndex, BadQueriesThrow) {
+  std::mt19937_64 rng(1);
+  const NeighborhoodIndex index(RandomCloud(50, 0.0, rng));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(index.Radius(Eigen::Vector3d(nan, 0, 0), 0.1), std::invalid_argument);
+  EXPECT_THROW(index.Radius(Eigen::Vector3d(0, 0, inf), 0.1), std::invalid_argument);
+  EXPECT_THROW(index.Radius(Eigen::Vector3d::Zero(), -0.1), std::invalid_argument);
+  EXPECT_THROW(index.Radius(Eigen::Vector3d::Zero(), nan), std::invalid_argument);
+  EXPECT_THROW(index.Radius(Eigen::Vector3d::Zero(), inf), std::invalid_argument);
+  EXPECT_THROW(index.Radius(Eigen::Vector3d::Zero(), 0.1, nullptr), std::invalid_argument);
+}
+
+TEST(NeighborhoodIndex, ReusesTheCallersVector) {
+  const PointCloud cloud = SimulatedCloud(7);
+  const NeighborhoodIndex index(cloud);
+  std::vector<std::size_t> out;
+  out.reserve(cloud.points.size());
+  const std::size_t* data = out.data();
+  index.Radius(Eigen::Vector3d(0.0, 0.5, 1.2), 0.3, &out);
+  EXPECT_FALSE(out.empty());
+  index.Radius(Eigen::Vector3d(0.0, 0.5, 1.2), 0.05, &out);
+  EXPECT_EQ(out.data(), data);
+  index.Radius(Eigen::Vector3d(50.0, 0.0, 0.0), 0.05, &out);
+  EXPECT_TRUE(out.empty());
+}
+
+TEST(NeighborhoodIndex, IndependentOfTheSourceCloudsLifetime) {
+  std::mt19937_64 rng(3);
+  auto cloud = std::make_unique<PointCloud>(RandomCloud(300, 0.0, rng));
+  const PointCloud copy = *cloud;
+  const NeighborhoodIndex index(*cloud);
+  cloud.reset();
+  EXPECT_EQ(index.Radius(Eigen::Vector3d::Zero(), 0.5),
+            BruteForce(copy, Eigen::Vector3d::Zero(), 0.5));
+}
+
+}  // namespace
+}  // namespace foothold
