@@ -1,0 +1,61 @@
+// How well a patch's points cover its boundary: the grid-cell test of Kanoulas and Vona (ICRA
+// 2013; the original's PatchCoverage).
+//
+// In the local xy plane (heights ignored), with N points and boundary area a_b:
+//  1. cells of side w tile the boundary's bounding box, enlarged to hold every point; the grid
+//     has a cell corner at the origin (cell (i, j) = [i w, (i+1) w] x [j w, (j+1) w]).
+//  2. w = cell_size_m, or, when that is 0, sqrt(bounding-box area / target_cells) (the boundary's
+//     own box, so about target_cells cells cover it).
+//  3. n_e = N w^2 / a_b points are expected per cell; t_i = inside_threshold n_e and
+//     t_o = outside_threshold n_e.
+//  4. per cell: a_i = min(A / w^2, 1), A the exact area of the cell inside the boundary
+//     (CellOverlapArea), a_o = 1 - a_i; i_c and o_c count its points inside (Boundary::Contains)
+//     and outside the boundary.
+//  5. a cell is good iff i_c >= round(a_i t_i) and o_c <= round(a_o t_o).
+//  6. e_o counts the cells entirely outside the boundary (A = 0) with no points, n_c all cells and
+//     n_g the good ones; the coverage is (n_g - e_o) / (n_c - e_o) in [0, 1].
+// The original keeps a patch when the coverage is at least 0.75. When n_e is small the
+// thresholds round to 0 and every cell passes: give at least a few points per cell (N >= 2 or 3
+// times target_cells).
+#pragma once
+
+#include <span>
+
+#include <Eigen/Core>
+
+#include "foothold/patch/patch.h"
+
+namespace foothold {
+
+struct CoverageOptions {
+  /// Cell side w (m); 0: sqrt(boundary bounding-box area / target_cells).
+  double cell_size_m = 0;
+  /// Cells over the boundary's bounding box when cell_size_m is 0 (the original's nc = 50).
+  int target_cells = 50;
+  /// t_i / n_e and t_o / n_e (the original's 0.5 and 0.5).
+  double inside_threshold = 0.5;
+  double outside_threshold = 0.5;
+};
+
+/// The counts behind a coverage value.
+struct CoverageResult {
+  double coverage = 0.0;           ///< (n_g - e_o) / (n_c - e_o), in [0, 1].
+  int cells = 0;                   ///< n_c.
+  int good_cells = 0;              ///< n_g.
+  int empty_outside_cells = 0;     ///< e_o.
+  double cell_size_m = 0.0;        ///< w (m).
+  double expected_per_cell = 0.0;  ///< n_e.
+};
+
+/// The coverage test above for `points_W` (m, world frame) against `patch`.
+/// @throws std::invalid_argument if points_W is empty or holds a non-finite point, an option is
+///     out of range (cell_size_m < 0 or not finite, target_cells < 1, thresholds < 0 or not
+///     finite), or the grid over the boundary would have more than 10^7 cells.
+CoverageResult ComputeCoverage(const Patch& patch, std::span<const Eigen::Vector3d> points_W,
+                               const CoverageOptions& options = {});
+
+/// ComputeCoverage(...).coverage.
+double Coverage(const Patch& patch, std::span<const Eigen::Vector3d> points_W,
+                const CoverageOptions& options = {});
+
+}  // namespace foothold

@@ -1,0 +1,119 @@
+#include "foothold/fitting/coverage.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "foothold/common/error.h"
+#include "foothold/fitting/cell_overlap.h"
+
+namespace foothold {
+namespace {
+
+constexpr double kMaxCells = 1e7;
+
+void Validate(const CoverageOptions& o) {
+  RequireValue(std::isfinite(o.cell_size_m) && o.cell_size_m >= 0.0, "CoverageOptions.cell_size_m",
+               o.cell_size_m, "must be finite and >= 0 (m; 0 picks it from target_cells)");
+  RequireValue(o.target_cells >= 1, "CoverageOptions.target_cells", o.target_cells, "must be >= 1");
+  RequireValue(std::isfinite(o.inside_threshold) && o.inside_threshold >= 0.0,
+               "CoverageOptions.inside_threshold", o.inside_threshold, "must be finite and >= 0");
+  RequireValue(std::isfinite(o.outside_threshold) && o.outside_threshold >= 0.0,
+               "CoverageOptions.outside_threshold", o.outside_threshold, "must be finite and >= 0");
+}
+
+}  // namespace
+
+CoverageResult ComputeCoverage(const Patch& patch, std::span<const Eigen::Vector3d> points_W,
+                               const CoverageOptions& options) {
+  Validate(options);
+  RequireValue(!points_W.empty(), "points_W.size", 0, "the coverage test needs points");
+  const Boundary& boundary = patch.boundary();
+  const auto [box_lo, box_hi] = boundary.BoundingBox();
+  const double box_area = (box_hi - box_lo).prod();
+  const double w =
+      options.cell_size_m > 0.0 ? options.cell_size_m : std::sqrt(box_area / options.target_cells);
+  const double ni_d = std::floor(box_hi.x() / w) - std::floor(box_lo.x() / w) + 1.0;
+  const double nj_d = std::floor(box_hi.y() / w) - std::floor(box_lo.y() / w) + 1.0;
+  RequireValue(ni_d * nj_d <= kMaxCells, "CoverageOptions.cell_size_m", w,
+               "gives more than 1e7 cells over the boundary");
+  const auto i0 = static_cast<std::int64_t>(std::floor(box_lo.x() / w));
+  const auto j0 = static_cast<std::int64_t>(std::floor(box_lo.y() / w));
+  const auto ni = static_cast<std::int64_t>(ni_d);
+  const auto nj = static_cast<std::int64_t>(nj_d);
+
+  // Count the points per cell: a dense grid over the boundary's box, a sorted list outside it
+  // (those cells lie entirely outside the boundary).
+  std::vector<int> inside_count(static_cast<std::size_t>(ni * nj), 0);
+  std::vector<int> outside_count(inside_count.size(), 0);
+  std::vector<std::int64_t> far_cells;
+  for (std::size_t n = 0; n < points_W.size(); ++n) {
+    if (!points_W[n].allFinite()) {
+      ThrowInvalid("points_W[" + std::to_string(n) + "]", "non-finite", "must be finite (m)");
+    }
+    const Eigen::Vector2d u = patch.pose().ToLocal(points_W[n]).head<2>();
+    const double fi = std::floor(u.x() / w) - static_cast<double>(i0);
+    const double fj = std::floor(u.y() / w) - static_cast<double>(j0);
+    if (fi >= 0.0 && fi < ni_d && fj >= 0.0 && fj < nj_d) {
+      const std::size_t c = static_cast<std::size_t>(fj) * static_cast<std::size_t>(ni) +
+                            static_cast<std::size_t>(fi);
+      if (boundary.Contains(u)) {
+        ++inside_count[c];
+      } else {
+        ++outside_count[c];
+      }
+    } else {
+      // Far cells: key the cell by its clamped indices (a point this far is outside anyway).
+      const double ci = std::clamp(fi, -2e9, 2e9);
+      const double cj = std::clamp(fj, -2e9, 2e9);
+      far_cells.push_back((static_cast<std::int64_t>(ci) << 32) ^
+                          (static_cast<std::int64_t>(cj) & 0xffffffffLL));
+    }
+  }
+
+  CoverageResult result;
+  result.cell_size_m = w;
+  const double cell_area = w * w;
+  result.expected_per_cell = static_cast<double>(points_W.size()) * cell_area / boundary.Area();
+  const double t_in = options.inside_threshold * result.expected_per_cell;
+  const double t_out = options.outside_threshold * result.expected_per_cell;
+  for (std::int64_t j = 0; j < nj; ++j) {
+    for (std::int64_t i = 0; i < ni; ++i) {
+      const Eigen::Vector2d lo(static_cast<double>(i0 + i) * w, static_cast<double>(j0 + j) * w);
+      const Eigen::Vector2d hi = lo + Eigen::Vector2d(w, w);
+      const double overlap = CellOverlapArea(boundary, lo, hi);
+      const double a_in = std::min(overlap / cell_area, 1.0);
+      const double a_out = 1.0 - a_in;
+      const std::size_t c = static_cast<std::size_t>(j * ni + i);
+      const int ic = inside_count[c];
+      const int oc = outside_count[c];
+      ++result.cells;
+      if (ic >= std::lround(a_in * t_in) && oc <= std::lround(a_out * t_out)) ++result.good_cells;
+      if (overlap <= 0.0 && ic == 0 && oc == 0) ++result.empty_outside_cells;
+    }
+  }
+  std::sort(far_cells.begin(), far_cells.end());
+  const long far_limit = std::lround(t_out);
+  for (std::size_t a = 0; a < far_cells.size();) {
+    std::size_t b = a;
+    while (b < far_cells.size() && far_cells[b] == far_cells[a]) ++b;
+    ++result.cells;
+    if (static_cast<long>(b - a) <= far_limit) ++result.good_cells;
+    a = b;
+  }
+  const int denominator = result.cells - result.empty_outside_cells;
+  result.coverage = denominator > 0
+                        ? static_cast<double>(result.good_cells - result.empty_outside_cells) /
+                              static_cast<double>(denominator)
+                        : 0.0;
+  return result;
+}
+
+double Coverage(const Patch& patch, std::span<const Eigen::Vector3d> points_W,
+                const CoverageOptions& options) {
+  return ComputeCoverage(patch, points_W, options).coverage;
+}
+
+}  // namespace foothold

@@ -1,0 +1,223 @@
+#include "foothold/fitting/coverage.h"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <random>
+#include <stdexcept>
+#include <utility>
+
+#include <gtest/gtest.h>
+
+#include "foothold/fitting/cell_overlap.h"
+
+namespace foothold {
+namespace {
+
+Pose RandomPose(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  return Pose(Eigen::Vector3d(u(rng), u(rng), u(rng)) * 2.0,
+              Eigen::Vector3d(u(rng), u(rng), u(rng)));
+}
+
+Boundary RandomBoundary(BoundaryType type, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> len(0.05, 0.3);
+  std::uniform_real_distribution<double> gamma(0.4, 1.2);
+  switch (type) {
+    case BoundaryType::kCircle:
+      return Boundary::Circle(len(rng));
+    case BoundaryType::kEllipse:
+      return Boundary::Ellipse(len(rng), len(rng));
+    case BoundaryType::kRectangle:
+      return Boundary::Rectangle(len(rng), len(rng));
+    case BoundaryType::kQuad:
+      return Boundary::Quad(len(rng), len(rng), len(rng), len(rng), gamma(rng));
+  }
+  return Boundary::Circle(1.0);
+}
+
+constexpr BoundaryType kTypes[] = {BoundaryType::kCircle, BoundaryType::kEllipse,
+                                   BoundaryType::kRectangle, BoundaryType::kQuad};
+
+// Uniform points over the boundary, kept only where `keep` holds; heights on the patch surface.
+template <typename Keep>
+std::vector<Eigen::Vector3d> UniformPoints(const Patch& patch, int n, std::mt19937_64& rng,
+                                           Keep keep) {
+  const auto [lo, hi] = patch.boundary().BoundingBox();
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Eigen::Vector3d> p;
+  while (static_cast<int>(p.size()) < n) {
+    const Eigen::Vector2d v = lo + (hi - lo).cwiseProduct(Eigen::Vector2d(u(rng), u(rng)));
+    if (patch.boundary().Contains(v) && keep(v)) p.push_back(patch.SurfacePointWorld(v));
+  }
+  return p;
+}
+
+// The test written out literally: every cell of the box enlarged to hold all points.
+std::pair<int, int> ReferenceCounts(const Patch& patch, const std::vector<Eigen::Vector3d>& p_W,
+                                    double w, double t_in_factor, double t_out_factor) {
+  auto [lo, hi] = patch.boundary().BoundingBox();
+  std::vector<Eigen::Vector2d> u;
+  for (const Eigen::Vector3d& p : p_W) {
+    u.push_back(patch.pose().ToLocal(p).head<2>());
+    lo = lo.cwiseMin(u.back());
+    hi = hi.cwiseMax(u.back());
+  }
+  const double ne = p_W.size() * w * w / patch.boundary().Area();
+  std::map<std::pair<long, long>, std::pair<int, int>> counts;  // cell -> (inside, outside)
+  for (const Eigen::Vector2d& v : u) {
+    auto& c = counts[{std::lround(std::floor(v.x() / w)), std::lround(std::floor(v.y() / w))}];
+    (patch.boundary().Contains(v) ? c.first : c.second) += 1;
+  }
+  int usable = 0;  // n_c - e_o
+  int good = 0;    // n_g - e_o
+  for (long i = std::lround(std::floor(lo.x() / w)); i <= std::lround(std::floor(hi.x() / w));
+       ++i) {
+    for (long j = std::lround(std::floor(lo.y() / w)); j <= std::lround(std::floor(hi.y() / w));
+         ++j) {
+      const Eigen::Vector2d c0(i * w, j * w);
+      const double overlap = CellOverlapArea(patch.boundary(), c0, c0 + Eigen::Vector2d(w, w));
+      const auto it = counts.find({i, j});
+      const int ic = it == counts.end() ? 0 : it->second.first;
+      const int oc = it == counts.end() ? 0 : it->second.second;
+      if (overlap <= 0.0 && ic == 0 && oc == 0) continue;  // e_o
+      ++usable;
+      const double ai = std::min(overlap / (w * w), 1.0);
+      good += ic >= std::lround(ai * t_in_factor * ne) &&
+              oc <= std::lround((1 - ai) * t_out_factor * ne);
+    }
+  }
+  return {good, usable};
+}
+
+TEST(Coverage, EvenlyCoveredBoundariesScoreNearOne) {
+  std::mt19937_64 rng(1);
+  for (BoundaryType type : kTypes) {
+    double sum = 0.0, worst = 1.0;
+    const int trials = 40;
+    for (int trial = 0; trial < trials; ++trial) {
+      const Patch patch(SurfaceType::kPlane, Eigen::Vector2d::Zero(), RandomBoundary(type, rng),
+                        RandomPose(rng));
+      const double c = Coverage(
+          patch, UniformPoints(patch, 1000, rng, [](const Eigen::Vector2d&) { return true; }));
+      sum += c;
+      worst = std::min(worst, c);
+      EXPECT_GE(c, 0.85) << ToString(type);
+    }
+    std::printf("[ coverage ] %-9s full: mean %.3f, min %.3f\n",
+                std::string(ToString(type)).c_str(), sum / trials, worst);
+  }
+}
+
+TEST(Coverage, HalfEmptyBoundariesScoreNearHalf) {
+  std::mt19937_64 rng(2);
+  for (BoundaryType type : kTypes) {
+    double sum = 0.0;
+    const int trials = 40;
+    for (int trial = 0; trial < trials; ++trial) {
+      const Patch patch(SurfaceType::kPlane, Eigen::Vector2d::Zero(), RandomBoundary(type, rng),
+                        RandomPose(rng));
+      // Points on the half x > x_half, x_half splitting the area in two (by bisection).
+      const auto [lo, hi] = patch.boundary().BoundingBox();
+      double a = lo.x(), b = hi.x();
+      for (int it = 0; it < 60; ++it) {
+        const double m = 0.5 * (a + b);
+        const double right = CellOverlapArea(patch.boundary(), Eigen::Vector2d(m, lo.y()), hi);
+        (right > 0.5 * patch.boundary().Area() ? a : b) = m;
+      }
+      const double x_half = 0.5 * (a + b);
+      const double c =
+          Coverage(patch, UniformPoints(patch, 1000, rng,
+                                        [&](const Eigen::Vector2d& v) { return v.x() > x_half; }));
+      sum += c;
+      EXPECT_NEAR(c, 0.5, 0.2) << ToString(type);
+    }
+    std::printf("[ coverage ] %-9s half empty: mean %.3f\n", std::string(ToString(type)).c_str(),
+                sum / trials);
+    // Cells across the split pass when a quarter of them is covered, so a slight upward bias.
+    EXPECT_NEAR(sum / trials, 0.5, 0.1);
+  }
+}
+
+TEST(Coverage, MatchesTheLiteralGridOverTheEnlargedBox) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> far(-1.0, 1.0);
+  for (BoundaryType type : kTypes) {
+    for (int trial = 0; trial < 15; ++trial) {
+      const Patch patch(SurfaceType::kPlane, Eigen::Vector2d::Zero(), RandomBoundary(type, rng),
+                        RandomPose(rng));
+      std::vector<Eigen::Vector3d> p =
+          UniformPoints(patch, 150 + 50 * trial, rng,
+                        [&](const Eigen::Vector2d& v) { return v.y() < 0.02 * trial; });
+      // Points off the boundary: nearby and far, in clumps (so that some far cells are bad).
+      for (int i = 0; i < trial * 3; ++i) {
+        const Eigen::Vector3d off(far(rng), far(rng), 0.0);
+        for (int j = 0; j < 1 + i % 6; ++j)
+          p.push_back(patch.pose().ToWorld(off + Eigen::Vector3d(1e-3 * j, 0, 0)));
+      }
+      CoverageOptions options;
+      options.target_cells = 20 + 10 * trial;
+      const CoverageResult r = ComputeCoverage(patch, p, options);
+      const auto [good, usable] = ReferenceCounts(patch, p, r.cell_size_m, 0.5, 0.5);
+      EXPECT_EQ(r.good_cells - r.empty_outside_cells, good) << ToString(type) << " trial " << trial;
+      EXPECT_EQ(r.cells - r.empty_outside_cells, usable) << ToString(type) << " trial " << trial;
+      EXPECT_DOUBLE_EQ(r.coverage, static_cast<double>(good) / usable);
+    }
+  }
+}
+
+TEST(Coverage, CellSizeAndExpectedCount) {
+  const Patch patch(SurfaceType::kPlane, Eigen::Vector2d::Zero(), Boundary::Rectangle(0.2, 0.1),
+                    Pose());
+  std::mt19937_64 rng(4);
+  const std::vector<Eigen::Vector3d> p =
+      UniformPoints(patch, 400, rng, [](const Eigen::Vector2d&) { return true; });
+  const CoverageResult automatic = ComputeCoverage(patch, p);
+  EXPECT_NEAR(automatic.cell_size_m, std::sqrt(0.4 * 0.2 / 50), 1e-15);
+  EXPECT_NEAR(automatic.expected_per_cell, 400 * (0.08 / 50) / 0.08, 1e-12);
+  CoverageOptions fixed;
+  fixed.cell_size_m = 0.05;  // divides the rectangle exactly: 8 x 4 full cells
+  const CoverageResult r = ComputeCoverage(patch, p, fixed);
+  // The grid also holds the empty cells that start on the box's top and right edges.
+  EXPECT_EQ(r.cells - r.empty_outside_cells, 32);
+  EXPECT_DOUBLE_EQ(r.cell_size_m, 0.05);
+}
+
+TEST(Coverage, CurvedPatchesUseTheLocalXyPlane) {
+  std::mt19937_64 rng(5);
+  const Patch sphere(SurfaceType::kSphere, Eigen::Vector2d(4, 4), Boundary::Circle(0.2),
+                     RandomPose(rng));
+  const std::vector<Eigen::Vector3d> p =
+      UniformPoints(sphere, 800, rng, [](const Eigen::Vector2d&) { return true; });
+  EXPECT_GT(Coverage(sphere, p), 0.85);
+}
+
+TEST(Coverage, BadInputsThrow) {
+  const Patch patch(SurfaceType::kPlane, Eigen::Vector2d::Zero(), Boundary::Circle(0.1), Pose());
+  const std::vector<Eigen::Vector3d> one = {Eigen::Vector3d::Zero()};
+  EXPECT_THROW(Coverage(patch, {}), std::invalid_argument);
+  const std::vector<Eigen::Vector3d> nan = {Eigen::Vector3d(std::nan(""), 0, 0)};
+  EXPECT_THROW(Coverage(patch, nan), std::invalid_argument);
+  CoverageOptions o;
+  o.cell_size_m = -1;
+  EXPECT_THROW(Coverage(patch, one, o), std::invalid_argument);
+  o = {};
+  o.cell_size_m = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(Coverage(patch, one, o), std::invalid_argument);
+  o = {};
+  o.target_cells = 0;
+  EXPECT_THROW(Coverage(patch, one, o), std::invalid_argument);
+  o = {};
+  o.inside_threshold = -0.1;
+  EXPECT_THROW(Coverage(patch, one, o), std::invalid_argument);
+  o = {};
+  o.outside_threshold = std::nan("");
+  EXPECT_THROW(Coverage(patch, one, o), std::invalid_argument);
+  o = {};
+  o.cell_size_m = 1e-6;  // 4e10 cells
+  EXPECT_THROW(Coverage(patch, one, o), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace foothold
