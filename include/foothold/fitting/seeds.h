@@ -1,0 +1,104 @@
+// Where to fit patches: seed points on a cloud, and the neighborhood radius for a foot.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "foothold/fitting/neighborhood.h"
+#include "foothold/io/point_cloud.h"
+
+namespace foothold {
+
+/// The neighborhood radius (m) for fitting patches that a rectangular sole of
+/// foot_length_m x foot_width_m (m) must fit inside:
+///     r = 1.1 * sqrt(L^2 + W^2) / 2,
+/// 10% more than the sole's half-diagonal. Rationale: on flat ground a radius-r neighborhood is a
+/// disk of radius r, and the sole fits in it at EVERY yaw exactly when r is at least its
+/// half-diagonal (the corners sweep that circle). The paper makes the patch "slightly bigger"
+/// than the foot (22 cm for a 20 cm sole, 1.1x its length); we take the same 10% over the
+/// half-diagonal, since a length-only radius (0.11 m for a 0.20 m sole) cannot hold the corners
+/// of a sole of any width (0.112 m away for 0.20 x 0.10 m) once boundaries are sized honestly
+/// (see boundary_fit.h). The margin absorbs the boundary's coverage-probability shrink
+/// (sqrt(0.95) = 0.975) and sampling noise. A 0.20 x 0.10 m sole gets r = 0.123 m; the rule
+/// tends to the paper's 0.11 m as the width goes to 0.
+/// @throws std::invalid_argument unless both dimensions are finite and > 0.
+double NeighborhoodRadiusForFoot(double foot_length_m, double foot_width_m);
+
+/// A user point snapped to the cloud.
+struct SnappedPoint {
+  std::size_t index = 0;    ///< A nearest valid cloud point (ties broken arbitrarily).
+  double distance_m = 0.0;  ///< Its distance to the user point (m).
+};
+
+/// Each of `points` (m, cloud frame) snapped to a nearest valid point of `cloud` (k-d tree).
+/// @throws std::invalid_argument if a point is not finite, or if points is not empty and the
+///     cloud has no valid point.
+std::vector<SnappedPoint> SnapToCloud(const PointCloud& cloud,
+                                      std::span<const Eigen::Vector3d> points);
+
+/// `count` seeds spread evenly over the valid points of `cloud` by farthest-point sampling:
+/// the first is a valid point drawn with std::mt19937_64(random_seed) (the engine's first output
+/// modulo the number of valid points, so the same on every platform), and each next one is the
+/// valid point farthest from all seeds so far (ties: the lowest index). The seeds are then at
+/// least D apart and every valid point is within D of one, D the last selection's distance (a
+/// 2-approximation of the best covering). Fewer than `count` come back when the cloud has
+/// fewer distinct valid points. O(count x valid points) time, O(valid points) memory.
+/// Returns indices into cloud.points in selection order.
+std::vector<std::size_t> SpreadSeeds(const PointCloud& cloud, std::size_t count,
+                                     std::uint64_t random_seed);
+
+/// Saliency (Kanoulas and Vona, ICRA 2014): the difference of normals (DoN) and the difference
+/// of the normal and gravity (DoNG).
+struct SalientSeedOptions {
+  /// Radius (m) of the large normal neighborhood; the small one is half of it.
+  double normal_radius_m = 0.11;
+  /// DoN: |n_r . n_{r/2}| >= this (cos 15.3 deg: ICRA 2014's 0.9645).
+  double min_normal_agreement = 0.9645;
+  /// DoNG: n_r . (-g) >= this (cos 35 deg: ICRA 2014's 0.8195), normals oriented toward the
+  /// sensor (cloud.sensor_origin).
+  double min_gravity_alignment = 0.8195;
+  /// Gravity (any length > 0) in the cloud frame; camera-frame clouds need their IMU's value.
+  Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -1.0);
+  /// Stop after this many salient seeds (ICRA 2014 keeps at most 100)...
+  std::size_t max_seeds = 100;
+  /// ...or after testing this many random candidates.
+  std::size_t max_candidates = 5000;
+  /// A normal needs at least this many points in the small neighborhood (>= 3).
+  std::size_t min_neighbors = 10;
+  /// Salient seeds closer than this (m) to an accepted one are skipped (0: no spacing).
+  double min_separation_m = 0.0;
+  /// Seed of the std::mt19937_64 that orders the candidates.
+  std::uint64_t random_seed = 0;
+};
+
+/// The saliency of one point.
+struct Saliency {
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();       ///< n_r, toward the sensor.
+  Eigen::Vector3d half_normal = Eigen::Vector3d::UnitZ();  ///< n_{r/2}, toward the sensor.
+  double normal_agreement = 0.0;                           ///< |n_r . n_{r/2}|.
+  double gravity_alignment = 0.0;                          ///< n_r . (-g / |g|).
+  std::size_t neighbors = 0;                               ///< Points in the small neighborhood.
+  bool salient = false;  ///< Both tests pass with enough well-defined neighbors.
+};
+
+/// The saliency of the valid cloud point `index`, with neighborhoods from `neighborhoods` (built
+/// on the same cloud).
+/// @throws std::invalid_argument for an out-of-range or invalid point, an index built on
+///     another cloud (size mismatch), or bad options (radius not finite and > 0, min_neighbors
+///     < 3, gravity zero or not finite, thresholds not finite, min_separation_m < 0).
+Saliency EvaluateSaliency(const PointCloud& cloud, const NeighborhoodIndex& neighborhoods,
+                          std::size_t index, const SalientSeedOptions& options = {});
+
+/// Up to max_seeds salient seeds: candidates are the valid points in a random order (partial
+/// Fisher-Yates with std::mt19937_64(random_seed), deterministic), tested with EvaluateSaliency
+/// until max_seeds pass or max_candidates were tested. Indices in acceptance order.
+/// @throws std::invalid_argument as EvaluateSaliency.
+std::vector<std::size_t> SalientSeeds(const PointCloud& cloud,
+                                      const NeighborhoodIndex& neighborhoods,
+                                      const SalientSeedOptions& options = {});
+
+}  // namespace foothold
