@@ -1,0 +1,112 @@
+// The positive residual on synthetic clouds with known heights above the sole.
+#include "foothold/contact/positive_residual.h"
+
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "foothold/contact/rectangular_foot.h"
+#include "foothold/contact/spherical_foot.h"
+
+namespace foothold {
+namespace {
+
+struct Expected {
+  std::vector<Eigen::Vector3f> cloud_W;
+  std::size_t in = 0;
+  std::size_t above = 0;
+  double sum_sq = 0.0;
+  double highest = -INFINITY;
+};
+
+// Points in the sole frame at known heights over the footprint, some outside it, some
+// invalid; then moved to the world by X_WS.
+Expected MakeCloud(const Foot& foot, const Pose& X_WS, double extent, std::mt19937& rng) {
+  std::uniform_real_distribution<double> xy(-extent, extent);
+  std::uniform_real_distribution<double> height(-0.02, 0.01);
+  Expected e;
+  for (int i = 0; i < 3000; ++i) {
+    const Eigen::Vector2d p(xy(rng), xy(rng));
+    const double h = height(rng);
+    const Eigen::Vector3d p_S(p.x(), p.y(), (foot.InFootprint(p) ? foot.SoleHeight(p) : 0.0) + h);
+    e.cloud_W.push_back(X_WS.ToWorld(p_S).cast<float>());
+  }
+  // The float cloud is what the residual sees: the expected heights come from it.
+  for (const Eigen::Vector3f& p_W : e.cloud_W) {
+    const Eigen::Vector3d back = X_WS.ToLocal(p_W.cast<double>());
+    if (!foot.InFootprint(back.head<2>())) continue;
+    const double hb = back.z() - foot.SoleHeight(back.head<2>());
+    ++e.in;
+    e.highest = std::max(e.highest, hb);
+    if (hb > 0.0) {
+      ++e.above;
+      e.sum_sq += hb * hb;
+    }
+  }
+  e.cloud_W.push_back(Eigen::Vector3f(NAN, 0.0f, 0.0f));
+  e.cloud_W.push_back(Eigen::Vector3f(0.0f, INFINITY, 0.0f));
+  return e;
+}
+
+TEST(PositiveResidual, KnownHeightsOverFlatAndRoundSoles) {
+  std::mt19937 rng(11);
+  const Pose X_WS(Eigen::Vector3d(0.3, -0.5, 1.1), Eigen::Vector3d(1.0, 2.0, 0.5));
+  const RectangularFoot rect(0.2, 0.1);
+  const SphericalFoot ball(0.04);
+  for (const Foot* foot : {static_cast<const Foot*>(&rect), static_cast<const Foot*>(&ball)}) {
+    const Expected e = MakeCloud(*foot, X_WS, 0.15, rng);
+    const PositiveResidual r = ComputePositiveResidual(*foot, X_WS, e.cloud_W);
+    EXPECT_GT(e.in, 100u);
+    EXPECT_GT(e.above, 20u);
+    EXPECT_EQ(r.points_in_footprint, e.in);
+    EXPECT_EQ(r.points_above, e.above);
+    EXPECT_NEAR(r.rms_m, std::sqrt(e.sum_sq / e.above), 1e-12);
+    EXPECT_NEAR(r.max_height_m, e.highest, 1e-12);
+    EXPECT_EQ(r.threshold_m, kDefaultPositiveResidualThreshold_m);
+    EXPECT_EQ(r.risky, r.rms_m > 3.17e-3);
+  }
+}
+
+TEST(PositiveResidual, ExactValuesAndThreshold) {
+  // Four points above a flat sole at 1, 2, 3 and 4 mm, one below, one outside.
+  const RectangularFoot foot(0.2, 0.1);
+  const Pose X_WS;
+  const std::vector<Eigen::Vector3f> cloud = {{0.0f, 0.0f, 0.001f},     {0.05f, 0.02f, 0.002f},
+                                              {-0.05f, -0.02f, 0.003f}, {0.09f, 0.04f, 0.004f},
+                                              {0.0f, 0.0f, -0.01f},     {0.2f, 0.0f, 0.05f}};
+  const double rms = std::sqrt((1 + 4 + 9 + 16) / 4.0) * 1e-3;
+  PositiveResidual r = ComputePositiveResidual(foot, X_WS, cloud);
+  EXPECT_EQ(r.points_in_footprint, 5u);
+  EXPECT_EQ(r.points_above, 4u);
+  EXPECT_NEAR(r.rms_m, rms, 1e-9);
+  EXPECT_NEAR(r.max_height_m, 0.004, 1e-9);
+  EXPECT_FALSE(r.risky);  // 2.74 mm < 3.17 mm
+  r = ComputePositiveResidual(foot, X_WS, cloud, 2e-3);
+  EXPECT_TRUE(r.risky);
+  EXPECT_EQ(r.threshold_m, 2e-3);
+}
+
+TEST(PositiveResidual, EmptyAndBelowOnly) {
+  const RectangularFoot foot(0.2, 0.1);
+  PositiveResidual r = ComputePositiveResidual(foot, Pose(), {});
+  EXPECT_EQ(r.points_in_footprint, 0u);
+  EXPECT_EQ(r.rms_m, 0.0);
+  EXPECT_TRUE(std::isnan(r.max_height_m));
+  EXPECT_FALSE(r.risky);
+  const std::vector<Eigen::Vector3f> below = {{0.0f, 0.0f, -0.001f}};
+  r = ComputePositiveResidual(foot, Pose(), below);
+  EXPECT_EQ(r.points_in_footprint, 1u);
+  EXPECT_EQ(r.points_above, 0u);
+  EXPECT_EQ(r.rms_m, 0.0);
+  EXPECT_NEAR(r.max_height_m, -0.001, 1e-9);
+}
+
+TEST(PositiveResidual, BadThresholdThrows) {
+  const RectangularFoot foot(0.2, 0.1);
+  EXPECT_THROW(ComputePositiveResidual(foot, Pose(), {}, -1e-3), std::invalid_argument);
+  EXPECT_THROW(ComputePositiveResidual(foot, Pose(), {}, NAN), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace foothold
