@@ -6,3 +6,10 @@ foreach(source ${BENCH_SOURCES})
   foothold_set_target_options(${name})
   target_link_libraries(${name} PRIVATE foothold benchmark::benchmark)
 endforeach()
+
+# contact_benchmark compares against the paper's SQP (NLopt's SLSQP) when NLopt is installed.
+find_library(NLOPT_LIBRARY NAMES nlopt)
+if(NLOPT_LIBRARY)
+  target_link_libraries(contact_benchmark PRIVATE ${NLOPT_LIBRARY})
+  target_compile_definitions(contact_benchmark PRIVATE FOOTHOLD_HAVE_NLOPT=1)
+endif()

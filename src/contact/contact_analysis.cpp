@@ -37,7 +37,7 @@ std::string Text(const Eigen::Vector2d& v) {
 
 void ValidateQuery(const ContactQuery& q) {
   if (q.yaw_rad) RequireValue(std::isfinite(*q.yaw_rad), "yaw", *q.yaw_rad, "must be finite (rad)");
-  RequireValue(q.offset_L.allFinite(), "offset", Text(q.offset_L), "must be finite (m)");
+  if (!q.offset_L.allFinite()) ThrowInvalid("offset", Text(q.offset_L), "must be finite (m)");
   RequireValue(std::isfinite(q.contact_tolerance_m) && q.contact_tolerance_m > 0.0,
                "contact tolerance", q.contact_tolerance_m, "must be finite and > 0 (m)");
   RequireValue(std::isfinite(q.residual_threshold_m) && q.residual_threshold_m >= 0.0,
@@ -59,11 +59,12 @@ Pose ContactPose(const Patch& patch, double yaw_rad, const Eigen::Vector2d& offs
 }
 
 double HeadingYaw(const Patch& patch, const Eigen::Vector3d& heading_W) {
-  const std::string text = "(" + internal::ToText(heading_W.x()) + ", " +
-                           internal::ToText(heading_W.y()) + ", " +
-                           internal::ToText(heading_W.z()) + ")";
-  RequireValue(heading_W.allFinite(), "heading", text, "must be finite");
-  RequireValue(heading_W.norm() > 0.0, "heading", text, "must be a nonzero direction");
+  auto text = [&] {
+    return "(" + internal::ToText(heading_W.x()) + ", " + internal::ToText(heading_W.y()) + ", " +
+           internal::ToText(heading_W.z()) + ")";
+  };
+  if (!heading_W.allFinite()) ThrowInvalid("heading", text(), "must be finite");
+  if (!(heading_W.norm() > 0.0)) ThrowInvalid("heading", text(), "must be a nonzero direction");
   const Eigen::Vector3d h_L = patch.pose().DirectionToLocal(heading_W);
   if (h_L.head<2>().norm() <= 1e-9 * heading_W.norm()) return 0.0;
   return WrapYaw(std::atan2(h_L.y(), h_L.x()));

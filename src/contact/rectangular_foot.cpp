@@ -59,11 +59,13 @@ ContactSet RectangularFoot::Localize(const Patch& patch, double yaw_rad,
   internal::RequireLocalizeArguments(yaw_rad, offset_L, tolerance_m);
   const double c = std::cos(yaw_rad);
   const double s = std::sin(yaw_rad);
+  const double hx = 0.5 * length_m_;
+  const double hy = 0.5 * width_m_;
   std::array<Eigen::Vector2d, 4> corners_L;
-  const std::vector<Eigen::Vector2d> corners_S = Corners_S();
+  const double sx[4] = {hx, -hx, -hx, hx};  // counter-clockwise, as Corners_S
+  const double sy[4] = {hy, hy, -hy, -hy};
   for (std::size_t i = 0; i < 4; ++i) {
-    const Eigen::Vector2d& p = corners_S[i];
-    corners_L[i] = offset_L + Eigen::Vector2d(c * p.x() - s * p.y(), s * p.x() + c * p.y());
+    corners_L[i] = offset_L + Eigen::Vector2d(c * sx[i] - s * sy[i], s * sx[i] + c * sy[i]);
   }
   internal::RequirePolygonInDomain(patch, corners_L);
   return internal::PolygonSoleContact(patch, corners_L, tolerance_m);

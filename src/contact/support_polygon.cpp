@@ -60,8 +60,10 @@ SupportPolygon ComputeSupportPolygon(std::span<const Eigen::Vector2d> points_S) 
   RequireValue(!points_S.empty(), "points_S.size", points_S.size(),
                "a support polygon needs at least one contact point");
   for (std::size_t i = 0; i < points_S.size(); ++i) {
-    RequireValue(points_S[i].allFinite(), "points_S[" + std::to_string(i) + "]",
-                 "non-finite coordinate", "must be finite (m)");
+    if (!points_S[i].allFinite()) {
+      ThrowInvalid("points_S[" + std::to_string(i) + "]", "non-finite coordinate",
+                   "must be finite (m)");
+    }
   }
   SupportPolygon out;
   out.vertices_S = ConvexHull({points_S.begin(), points_S.end()});

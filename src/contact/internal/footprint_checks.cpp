@@ -31,7 +31,7 @@ double AxisDistance(const Patch& patch, const Eigen::Vector2d& u) {
 
 void RequireLocalizeArguments(double yaw_rad, const Eigen::Vector2d& offset_L, double tolerance_m) {
   RequireValue(std::isfinite(yaw_rad), "yaw", yaw_rad, "must be finite (rad)");
-  RequireValue(offset_L.allFinite(), "offset", Text(offset_L), "must be finite (m)");
+  if (!offset_L.allFinite()) ThrowInvalid("offset", Text(offset_L), "must be finite (m)");
   RequireValue(std::isfinite(tolerance_m) && tolerance_m > 0.0, "contact tolerance", tolerance_m,
                "must be finite and > 0 (m)");
 }
@@ -40,18 +40,19 @@ void RequirePolygonInDomain(const Patch& patch, std::span<const Eigen::Vector2d>
   const double radius = DomainRadius(patch);
   if (radius == 0.0) return;
   for (const Eigen::Vector2d& v : footprint_L) {
-    RequireValue(
-        AxisDistance(patch, v) <= radius * (1.0 + kDomainSlack), "footprint corner", Text(v),
-        "must lie where the " + std::string(ToString(patch.surface())) +
-            " exists (distance from its axis <= 1/|k| = " + internal::ToText(radius) + " m)");
+    if (AxisDistance(patch, v) <= radius * (1.0 + kDomainSlack)) continue;
+    ThrowInvalid("footprint corner", Text(v),
+                 "must lie where the " + std::string(ToString(patch.surface())) +
+                     " exists (distance from its axis <= 1/|k| = " + internal::ToText(radius) +
+                     " m)");
   }
 }
 
 void RequireDiskInDomain(const Patch& patch, double radius_m, const Eigen::Vector2d& centre_L) {
   const double radius = DomainRadius(patch);
   if (radius == 0.0) return;
-  RequireValue(AxisDistance(patch, centre_L) + radius_m <= radius * (1.0 + kDomainSlack),
-               "ball footprint centre", Text(centre_L),
+  if (AxisDistance(patch, centre_L) + radius_m <= radius * (1.0 + kDomainSlack)) return;
+  ThrowInvalid("ball footprint centre", Text(centre_L),
                "the disk of the ball's radius must lie where the " +
                    std::string(ToString(patch.surface())) +
                    " exists (within 1/|k| = " + internal::ToText(radius) + " m of its axis)");

@@ -32,8 +32,10 @@
 // maximum of zl on P is missed: each is a candidate by the same argument as above.
 #include "contact/internal/polygon_sole_contact.h"
 #include "contact/internal/surface_height.h"
+#include "foothold/common/error.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -103,8 +105,28 @@ bool ClipLine(std::span<const Eigen::Vector2d> p, const Eigen::Vector2d& d, doub
   return true;
 }
 
+// A fixed-capacity list, so that the enumeration allocates nothing.
+template <typename T, std::size_t N>
+class SmallList {
+ public:
+  void push_back(const T& v) { data_[size_++] = v; }
+  std::size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  T* begin() { return data_.data(); }
+  T* end() { return data_.data() + size_; }
+  const T* begin() const { return data_.data(); }
+  const T* end() const { return data_.data() + size_; }
+
+ private:
+  std::array<T, N> data_{};
+  std::size_t size_ = 0;
+};
+
+constexpr std::size_t kMaxVertices = 8;
+
 struct Candidates {
-  std::vector<Eigen::Vector2d> points;  // vertices, edge stationary points, origin
+  // Vertices, edge stationary points, the origin, and room for a one-point ridge.
+  SmallList<Eigen::Vector2d, 2 * kMaxVertices + 2> points;
   bool has_ridge = false;
   Eigen::Vector2d ridge_a = Eigen::Vector2d::Zero();
   Eigen::Vector2d ridge_b = Eigen::Vector2d::Zero();
@@ -114,7 +136,6 @@ struct Candidates {
 Candidates Enumerate(const Form& q, double sign, std::span<const Eigen::Vector2d> p) {
   Candidates c;
   const std::size_t n = p.size();
-  c.points.reserve(2 * n + 1);
   for (std::size_t i = 0; i < n; ++i) {
     c.points.push_back(p[i]);
     const Eigen::Vector2d e = p[(i + 1) % n] - p[i];
@@ -150,13 +171,19 @@ Eigen::Vector2d ClosestOnSegment(const Eigen::Vector2d& p, const Eigen::Vector2d
 
 ContactSet PolygonSoleContact(const Patch& patch, std::span<const Eigen::Vector2d> footprint_L,
                               double tolerance_m) {
-  const Form q{patch.k().x(), patch.k().y()};
   const std::size_t n = footprint_L.size();
+  RequireValue(n >= 3 && n <= kMaxVertices, "footprint vertices", n, "must be 3 to 8");
+  const Form q{patch.k().x(), patch.k().y()};
+  auto height = [&](const Eigen::Vector2d& u) { return RimSafeHeight(patch, u); };
   auto point = [&](const Eigen::Vector2d& u) { return RimSafePoint(patch, u); };
 
   const Candidates hi = Enumerate(q, +1.0, footprint_L);
+  SmallList<std::pair<double, Eigen::Vector2d>, 2 * kMaxVertices + 2> singles;
   double top = -std::numeric_limits<double>::infinity();
-  for (const Eigen::Vector2d& u : hi.points) top = std::max(top, RimSafeHeight(patch, u));
+  for (const Eigen::Vector2d& u : hi.points) {
+    singles.push_back({height(u), u});
+    top = std::max(top, singles.end()[-1].first);
+  }
   if (hi.has_ridge) top = std::max(top, 0.0);  // zl = 0 on the ridge: its maximum
 
   ContactSet out;
@@ -165,31 +192,32 @@ ContactSet PolygonSoleContact(const Patch& patch, std::span<const Eigen::Vector2
 
   const Candidates lo = Enumerate(q, -1.0, footprint_L);
   double bottom = lo.has_ridge ? 0.0 : std::numeric_limits<double>::infinity();
-  for (const Eigen::Vector2d& u : lo.points) bottom = std::min(bottom, RimSafeHeight(patch, u));
+  for (const Eigen::Vector2d& u : lo.points) bottom = std::min(bottom, height(u));
   if (bottom >= floor) {
     out.type = ContactType::kSurface;
+    out.surface_L.reserve(n);
     for (const Eigen::Vector2d& v : footprint_L) out.surface_L.push_back(point(v));
     return out;
   }
 
+  // The lowest zl on the segment [a, b] (ends, and the interior minimum when convex there).
+  auto segment_min = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    double low = std::min(height(a), height(b));
+    const double t = EdgeStationary(q, -1.0, a, b - a);
+    if (!std::isnan(t)) low = std::min(low, height(a + t * (b - a)));
+    return low;
+  };
   // Line contacts: whole edges within the tolerance, then the ridge.
-  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> lines;
+  SmallList<std::pair<Eigen::Vector2d, Eigen::Vector2d>, kMaxVertices + 1> lines;
   for (std::size_t i = 0; i < n; ++i) {
     const Eigen::Vector2d& a = footprint_L[i];
     const Eigen::Vector2d& b = footprint_L[(i + 1) % n];
-    double edge_min = std::min(RimSafeHeight(patch, a), RimSafeHeight(patch, b));
-    const double t = EdgeStationary(q, -1.0, a, b - a);
-    if (!std::isnan(t)) edge_min = std::min(edge_min, RimSafeHeight(patch, a + t * (b - a)));
-    if (edge_min >= floor) lines.emplace_back(a, b);
+    if (segment_min(a, b) >= floor) lines.push_back({a, b});
   }
   // Whether the straight path from a to b stays in the contact set (zl >= floor on it): then b
   // adds nothing to a contact that already holds a.
   auto connected = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    if ((a - b).norm() <= kSamePoint_m) return true;
-    double low = std::min(RimSafeHeight(patch, a), RimSafeHeight(patch, b));
-    const double t = EdgeStationary(q, -1.0, a, b - a);
-    if (!std::isnan(t)) low = std::min(low, RimSafeHeight(patch, a + t * (b - a)));
-    return low >= floor;
+    return (a - b).norm() <= kSamePoint_m || segment_min(a, b) >= floor;
   };
   auto on_line = [&](const Eigen::Vector2d& u) {
     for (const auto& [a, b] : lines) {
@@ -197,10 +225,9 @@ ContactSet PolygonSoleContact(const Patch& patch, std::span<const Eigen::Vector2
     }
     return false;
   };
-  std::vector<Eigen::Vector2d> singles = hi.points;
   if (hi.has_ridge) {
     if ((hi.ridge_b - hi.ridge_a).norm() <= kSamePoint_m) {
-      singles.push_back(hi.ridge_a);  // the ridge only touches the footprint
+      singles.push_back({0.0, hi.ridge_a});  // the ridge only touches the footprint
     } else {
       const bool covered = std::any_of(lines.begin(), lines.end(), [&](const auto& line) {
         return (hi.ridge_a - ClosestOnSegment(hi.ridge_a, line.first, line.second)).norm() <=
@@ -208,23 +235,24 @@ ContactSet PolygonSoleContact(const Patch& patch, std::span<const Eigen::Vector2
                (hi.ridge_b - ClosestOnSegment(hi.ridge_b, line.first, line.second)).norm() <=
                    kSamePoint_m;
       });
-      if (!covered) lines.emplace_back(hi.ridge_a, hi.ridge_b);
+      if (!covered) lines.push_back({hi.ridge_a, hi.ridge_b});
     }
   }
   // Isolated points, highest first; a candidate joined to a reported point or line within the
   // contact set is part of that contact.
   std::sort(singles.begin(), singles.end(),
-            [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-              return RimSafeHeight(patch, a) > RimSafeHeight(patch, b);
-            });
-  std::vector<Eigen::Vector2d> points;
-  for (const Eigen::Vector2d& u : singles) {
-    if (RimSafeHeight(patch, u) < floor || on_line(u)) continue;
+            [](const auto& a, const auto& b) { return a.first > b.first; });
+  SmallList<Eigen::Vector2d, 2 * kMaxVertices + 2> points;
+  for (const auto& [z, u] : singles) {
+    if (z < floor) break;
+    if (on_line(u)) continue;
     const bool seen = std::any_of(points.begin(), points.end(),
                                   [&](const Eigen::Vector2d& p) { return connected(p, u); });
     if (!seen) points.push_back(u);
   }
+  out.lines_L.reserve(lines.size());
   for (const auto& [a, b] : lines) out.lines_L.push_back({{point(a), point(b)}});
+  out.points_L.reserve(points.size());
   for (const Eigen::Vector2d& u : points) out.points_L.push_back(point(u));
   out.type = out.lines_L.empty() ? ContactType::kPoints : ContactType::kLine;
   return out;
