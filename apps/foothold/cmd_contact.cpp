@@ -1,0 +1,112 @@
+// foothold contact --patch FILE --foot rect:LxW|sphere:R [--yaw RAD] [--heading X,Y,Z]
+//                  [--offset X,Y] [--cloud CLOUD] [--tolerance M] [--residual-threshold M]
+// The contact analysis of one foot on every patch of a patch file, as JSON (contact_json.h).
+//
+// It needs the patch JSON reader (foothold/io/patch_json.h, branch geom-model) and the cloud
+// reader (foothold/io/cloud_io.h, branch io); until both are merged this file compiles to
+// nothing. Wiring (by the lead, at merge): declare `void RegisterContact(CLI::App& app);` in
+// commands.h and call it from main.cpp.
+#if __has_include("foothold/io/patch_json.h") && __has_include("foothold/io/cloud_io.h")
+
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "foothold/common/error.h"
+#include "foothold/contact/contact_analysis.h"
+#include "foothold/contact/contact_json.h"
+#include "foothold/contact/foot_factory.h"
+#include "foothold/io/cloud_io.h"
+#include "foothold/io/patch_json.h"
+
+namespace foothold::cli {
+
+void RegisterContact(CLI::App& app);
+
+namespace {
+
+struct ContactArgs {
+  std::string patch;
+  std::string foot;
+  std::optional<double> yaw;
+  std::vector<double> heading;  ///< x, y, z (world)
+  std::vector<double> offset;   ///< x, y (patch frame, m)
+  std::string cloud;
+  double tolerance = kDefaultContactTolerance_m;
+  double residual_threshold = kDefaultPositiveResidualThreshold_m;
+};
+
+// Prints the analyses; returns whether any patch has a contact.
+bool RunContact(const ContactArgs& args) {
+  const std::unique_ptr<Foot> foot = ParseFoot(args.foot);
+  const PatchFile file = ReadPatches(args.patch);
+  ContactQuery query;
+  query.yaw_rad = args.yaw;
+  if (!args.heading.empty()) {
+    query.heading_W = Eigen::Vector3d(args.heading[0], args.heading[1], args.heading[2]);
+  }
+  if (!args.offset.empty()) query.offset_L = Eigen::Vector2d(args.offset[0], args.offset[1]);
+  query.contact_tolerance_m = args.tolerance;
+  query.residual_threshold_m = args.residual_threshold;
+  PointCloud cloud;
+  if (!args.cloud.empty()) {
+    cloud = ReadCloud(args.cloud);
+    query.cloud_W = std::span<const Eigen::Vector3f>(cloud.points);
+  }
+  nlohmann::json out;
+  out["foot"] = foot->Description();
+  out["patches"] = nlohmann::json::array();
+  bool any = false;
+  for (std::size_t i = 0; i < file.patches.size(); ++i) {
+    const ContactAnalysis analysis = AnalyzeContact(file.patches[i].patch, *foot, query);
+    any = any || analysis.contact.has_value();
+    nlohmann::json j = ContactToJson(analysis);
+    j["patch"] = i;
+    out["patches"].push_back(std::move(j));
+  }
+  std::cout << out.dump(2) << "\n";
+  return any;
+}
+
+}  // namespace
+
+void RegisterContact(CLI::App& app) {
+  auto args = std::make_shared<ContactArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "contact",
+      "Place a foot on each patch of a patch file: valid yaws, lift, contact points "
+      "and type, pose, stability and (with a cloud) the positive residual, as JSON");
+  cmd->add_option("--patch", args->patch, "Patch file (JSON)")->required();
+  cmd->add_option("--foot", args->foot, "The foot: rect:LxW (sole length x width, m) or sphere:R")
+      ->required();
+  cmd->add_option("--yaw", args->yaw,
+                  "Yaw of the foot about the patch normal (rad); default: the valid yaw nearest "
+                  "the heading");
+  cmd->add_option("--heading", args->heading,
+                  "Preferred heading, a world direction x,y,z; default: the patch's x axis")
+      ->delimiter(',')
+      ->expected(3);
+  cmd->add_option("--offset", args->offset,
+                  "Sole centre in the patch's xy plane, x,y (m); default 0,0")
+      ->delimiter(',')
+      ->expected(2);
+  cmd->add_option("--cloud", args->cloud,
+                  "Cloud (.pcd, .ply) in the patches' world frame, for the positive residual");
+  cmd->add_option("--tolerance", args->tolerance, "Contact tolerance (m)")
+      ->default_val(kDefaultContactTolerance_m);
+  cmd->add_option("--residual-threshold", args->residual_threshold,
+                  "Positive residual risk threshold (m), the paper's 3.17 mm by default")
+      ->default_val(kDefaultPositiveResidualThreshold_m);
+  // Exit status 0 either way: the JSON says which patches have a contact. (kNoFoothold would
+  // need main() to pass a callback's exit code through; today it maps CLI11 errors to usage.)
+  cmd->callback([args] { RunContact(*args); });
+}
+
+}  // namespace foothold::cli
+
+#endif  // patch_json.h and cloud_io.h
