@@ -65,16 +65,13 @@ TEST(Foot, BadTextThrowsNamingTextAndRule) {
       EXPECT_NE(what.find("must be"), std::string::npos) << what;
     }
   }
-  EXPECT_NE(std::string([] {
-              try {
-                ParseFoot("ball:0.1");
-              } catch (const std::invalid_argument& e) {
-                return e.what();
-              }
-              return "";
-            }())
-                .find("rect:LxW or sphere:R"),
-            std::string::npos);
+  std::string message;
+  try {
+    ParseFoot("ball:0.1");
+  } catch (const std::invalid_argument& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find("rect:LxW or sphere:R"), std::string::npos) << message;
 }
 
 TEST(Foot, ConstructorsRejectBadSizes) {

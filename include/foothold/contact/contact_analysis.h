@@ -37,7 +37,8 @@ struct ContactQuery {
   /// Where the sole centre (ball's lowest point) goes in the patch's xy plane (m); the paper's
   /// case is (0, 0).
   Eigen::Vector2d offset_L = Eigen::Vector2d::Zero();
-  /// Cloud points in the world (m) for the positive residual; absent: not computed.
+  /// Cloud points in the world (m) for the positive residual; absent: not computed. A view:
+  /// the points must outlive the AnalyzeContact call.
   std::optional<std::span<const Eigen::Vector3f>> cloud_W;
   /// Gap (m) up to which a point counts as in contact; > 0.
   double contact_tolerance_m = kDefaultContactTolerance_m;

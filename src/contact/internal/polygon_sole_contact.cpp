@@ -30,6 +30,20 @@
 // within the tolerance (then it belongs to that contact: near a ridge, the set of points within
 // tol is a thin strip about it, and a corner in the strip is not a separate contact). No local
 // maximum of zl on P is missed: each is a candidate by the same argument as above.
+//
+// The paper's cases (Sec. IV-C, offset o = 0) fall out of this: a plane is a whole-sole contact;
+// a convex elliptic or circular paraboloid or sphere touches at the apex (the origin candidate);
+// a concave one at its highest corners (2, or 4 when aligned; an aligned concave cylindric
+// surface touches along two opposite edges, which the paper counts as 4 corners); a convex
+// cylindric paraboloid or cylinder along its ridge, the x axis clipped by the rotated sole. For
+// that ridge the paper writes the ends as +-[dyf / tan(phi), dyf, 0] or +-[dxf, dxf tan(phi), 0]:
+// these are sole-frame coordinates with the sign of y flipped (in the sole frame the ends are
+// +-(hy / tan phi, -hy) or +-(hx, -hx tan phi)); in L they are +-(a, 0, 0) with
+// a = min(hx / |cos phi|, hy / |sin phi|). With an offset the ridge is clipped in general
+// (Cyrus-Beck, below), or misses the sole, whose contact is then on its edge nearest the ridge.
+// The hyperbolic paraboloid, which the paper solves by SQP (Eqs. 7-9), needs nothing else: its
+// maximum is at a vertex or an edge's stationary point (a line when an edge lies on an
+// asymptote through the apex).
 #include "contact/internal/polygon_sole_contact.h"
 #include "contact/internal/surface_height.h"
 #include "foothold/common/error.h"
