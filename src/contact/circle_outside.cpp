@@ -33,13 +33,13 @@ void AddEdgeArc(OutsideArcs& out, const Eigen::Vector2d& v, const Eigen::Vector2
   // Cross(d, e) = dx ey - dy ex; the lo * lo terms are below double-double precision.
   const DoubleDouble cross = Add(Add(TwoProduct(dx.hi, ey.hi), TwoProduct(-dy.hi, ex.hi)),
                                  dx.hi * ey.lo + dx.lo * ey.hi - dy.hi * ex.lo - dy.lo * ex.hi);
-  const double length = std::hypot(ex.hi, ey.hi);
+  const DoubleDouble e2 = Add(Square(ex), Square(ey));  // |e|^2
+  const double length = std::sqrt(e2.value());
   const double c_hi = cross.hi / length;
   const double c_lo = (std::fma(-c_hi, length, cross.hi) + cross.lo) / length;
   // excess = r - c (how far the circle reaches past the line) and depth = r + c (how far it
   // reaches back inside); where one cancels it is formed as (r^2 - c^2) / (r -+ c).
   // r^2 - c^2 = (r^2 |e|^2 - Cross^2) / |e|^2, which also spares it the rounding of |e|.
-  const DoubleDouble e2 = Add(Square(ex), Square(ey));
   const double r2_minus_c2 = Add(Multiply(r2, e2), Negate(Square(cross))).value() / e2.value();
   const double excess = c_hi > 0.0 ? r2_minus_c2 / (r + c_hi) : (r - c_hi) - c_lo;
   const double depth = c_hi < 0.0 ? r2_minus_c2 / (r - c_hi) : (r + c_hi) + c_lo;
