@@ -1,5 +1,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# PCL's io links VTK, whose VTK::mpi target needs MPI::MPI_C; without it the generate step fails
+# as soon as a *_pcl_test links PCL. Finding MPI's C component needs the C language.
+enable_language(C)
+find_package(MPI QUIET COMPONENTS C)
 find_package(PCL 1.10 QUIET COMPONENTS common io)
 
 set(FOOTHOLD_REAL_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data/real" CACHE PATH
