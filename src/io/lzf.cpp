@@ -28,7 +28,12 @@ void LzfDecompress(std::span<const std::byte> compressed, std::span<std::byte> o
       if (len > in_size - ip)
         Fail("literal run of " + std::to_string(len) + " bytes truncated", chunk);
       if (len > out_size - op) Fail("literal run overflows the output", chunk);
-      std::memcpy(out.data() + op, compressed.data() + ip, len);
+      if (32 <= in_size - ip && 32 <= out_size - op) {
+        // Fixed-size copy (inlined); the bytes past len are overwritten by the next chunks.
+        std::memcpy(out.data() + op, compressed.data() + ip, 32);
+      } else {
+        std::memcpy(out.data() + op, compressed.data() + ip, len);
+      }
       ip += len;
       op += len;
       continue;
@@ -46,8 +51,10 @@ void LzfDecompress(std::span<const std::byte> compressed, std::span<std::byte> o
     if (len > out_size - op) Fail("back reference overflows the output", chunk);
     std::byte* dst = out.data() + op;
     const std::byte* src = dst - distance;
-    if (distance >= len) {
-      std::memcpy(dst, src, len);
+    if (distance >= 8 && len + 8 <= out_size - op) {
+      // 8 bytes at a time: with distance >= 8 each chunk reads only bytes already final, and
+      // the overshoot (< 8 bytes, inside `out`) is overwritten by the next chunks.
+      for (std::size_t i = 0; i < len; i += 8) std::memcpy(dst + i, src + i, 8);
     } else {
       for (std::size_t i = 0; i < len; ++i) dst[i] = src[i];  // Overlapping run.
     }
