@@ -15,5 +15,9 @@ enum ExitCode : int {
   kInputError = 3,  ///< A file could not be read, or a value in it is invalid.
 };
 
+/// `foothold info CLOUD [--depth-scale S] [--intrinsics fx,fy,cx,cy] [--json]`: prints the
+/// number of points and valid points, the organization, the bounds of the valid points (m), the
+/// fields and the viewpoint of a .pcd, .ply or 16-bit depth .png.
+void RegisterInfo(CLI::App& app);
 
 }  // namespace foothold::cli

@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   using foothold::cli::ExitCode;
   CLI::App app{"foothold: where a legged robot can put its feet, from a point cloud"};
   app.set_version_flag("--version", std::string(foothold::Version()));
+  foothold::cli::RegisterInfo(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,149 @@
+// foothold info CLOUD: what a cloud file holds (points, validity, grid, bounds, fields, viewpoint).
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "foothold/common/error.h"
+#include "foothold/io/cloud_io.h"
+#include "foothold/io/point_cloud.h"
+
+namespace foothold::cli {
+namespace {
+
+struct InfoArgs {
+  std::string cloud;
+  double depth_scale = 1000;
+  std::vector<double> intrinsics;  ///< fx, fy, cx, cy
+  bool json = false;
+};
+
+template <typename Vector>
+std::string Triple(const Vector& v) {
+  std::ostringstream out;
+  out.precision(6);
+  out << "(" << v(0) << ", " << v(1) << ", " << v(2) << ")";
+  return out.str();
+}
+
+nlohmann::ordered_json Array(const Eigen::Vector3f& v) {
+  return {static_cast<double>(v.x()), static_cast<double>(v.y()), static_cast<double>(v.z())};
+}
+
+nlohmann::ordered_json ToJson(const InfoArgs& args, CloudFormat format, const PointCloud& cloud,
+                              std::size_t valid, const Eigen::AlignedBox3f& box) {
+  nlohmann::ordered_json j;
+  j["file"] = args.cloud;
+  j["format"] = std::string(ToString(format));
+  j["points"] = cloud.size();
+  j["valid_points"] = valid;
+  j["organized"] = cloud.IsOrganized();
+  j["width"] = cloud.width;
+  j["height"] = cloud.height;
+  j["bounds"] = box.isEmpty()
+                    ? nlohmann::ordered_json(nullptr)
+                    : nlohmann::ordered_json{{"min", Array(box.min())}, {"max", Array(box.max())}};
+  j["fields"] = nlohmann::ordered_json::array();
+  for (const FieldInfo& f : cloud.fields) {
+    j["fields"].push_back({{"name", f.name},
+                           {"type", std::string(1, f.type)},
+                           {"size", f.size_bytes},
+                           {"count", f.count}});
+  }
+  j["colour"] = cloud.HasColour();
+  if (cloud.has_viewpoint) {
+    const Eigen::Quaterniond& q = cloud.sensor_orientation;
+    j["viewpoint"] = {
+        {"origin", {cloud.sensor_origin.x(), cloud.sensor_origin.y(), cloud.sensor_origin.z()}},
+        {"orientation_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
+  } else {
+    j["viewpoint"] = nullptr;
+  }
+  return j;
+}
+
+void PrintText(const InfoArgs& args, CloudFormat format, const PointCloud& cloud, std::size_t valid,
+               const Eigen::AlignedBox3f& box) {
+  std::ostream& out = std::cout;
+  out.precision(6);
+  out << "file:         " << args.cloud << "\n";
+  out << "format:       " << ToString(format) << "\n";
+  out << "points:       " << cloud.size() << "\n";
+  out << "valid points: " << valid << "\n";
+  out << "organization: ";
+  if (cloud.IsOrganized()) {
+    out << cloud.width << "x" << cloud.height << "\n";
+  } else {
+    out << "unorganized\n";
+  }
+  if (box.isEmpty()) {
+    out << "bounds (m):   none (no valid point)\n";
+  } else {
+    out << "bounds (m):   x [" << box.min().x() << ", " << box.max().x() << "]  y ["
+        << box.min().y() << ", " << box.max().y() << "]  z [" << box.min().z() << ", "
+        << box.max().z() << "]\n";
+  }
+  out << "fields:       ";
+  for (std::size_t i = 0; i < cloud.fields.size(); ++i) {
+    const FieldInfo& f = cloud.fields[i];
+    out << (i ? ", " : "") << f.name << " (" << f.type << " " << f.size_bytes << " "
+        << (f.count == 0 ? std::string("list") : std::to_string(f.count)) << ")";
+  }
+  out << "\ncolour:       " << (cloud.HasColour() ? "yes" : "no") << "\n";
+  out << "viewpoint:    ";
+  if (cloud.has_viewpoint) {
+    const Eigen::Quaterniond& q = cloud.sensor_orientation;
+    out << "origin " << Triple(cloud.sensor_origin) << " m, orientation (w x y z) (" << q.w()
+        << ", " << q.x() << ", " << q.y() << ", " << q.z() << ")\n";
+  } else {
+    out << "none (sensor at the origin)\n";
+  }
+}
+
+void RunInfo(const InfoArgs& args) {
+  const CloudFormat format = CloudFormatFromPath(args.cloud);
+  CloudReadOptions options;
+  options.depth_units_per_meter = args.depth_scale;
+  if (format == CloudFormat::kDepthPng && args.intrinsics.empty()) {
+    ThrowInvalid("--intrinsics", "none",
+                 "a depth image (" + args.cloud + ") needs fx,fy,cx,cy in pixels");
+  }
+  if (!args.intrinsics.empty()) {
+    options.intrinsics = PinholeIntrinsics{args.intrinsics[0], args.intrinsics[1],
+                                           args.intrinsics[2], args.intrinsics[3]};
+  }
+  const PointCloud cloud = ReadCloud(args.cloud, options);
+  const std::size_t valid = CountValidPoints(cloud);
+  const Eigen::AlignedBox3f box = ValidBounds(cloud);
+  if (args.json) {
+    std::cout << ToJson(args, format, cloud, valid, box).dump(2) << "\n";
+  } else {
+    PrintText(args, format, cloud, valid, box);
+  }
+}
+
+}  // namespace
+
+void RegisterInfo(CLI::App& app) {
+  auto args = std::make_shared<InfoArgs>();
+  CLI::App* info = app.add_subcommand(
+      "info", "Print what a cloud holds: points, valid points, grid, bounds, fields, viewpoint");
+  info->add_option("cloud", args->cloud, "Cloud file: .pcd, .ply, or .png (16-bit depth image)")
+      ->required();
+  info->add_option("--depth-scale", args->depth_scale,
+                   "Depth units per meter of a .png (5000 for TUM RGB-D, 1000 for most sensors)")
+      ->default_val(1000);
+  info->add_option("--intrinsics", args->intrinsics,
+                   "Pinhole intrinsics of a .png, in pixels: fx,fy,cx,cy")
+      ->delimiter(',')
+      ->expected(4);
+  info->add_flag("--json", args->json, "Print JSON instead of text");
+  info->callback([args] { RunInfo(*args); });
+}
+
+}  // namespace foothold::cli
