@@ -33,6 +33,7 @@ struct PngSource {
 void ReadFromSource(png_structp png, png_bytep out, png_size_t n) {
   auto* src = static_cast<PngSource*>(png_get_io_ptr(png));
   if (n > src->size - src->pos) png_error(png, "the PNG data is truncated");
+  if (n == 0) return;
   std::memcpy(out, src->data + src->pos, n);
   src->pos += n;
 }
@@ -163,8 +164,8 @@ DepthImage ReadDepthPng(std::span<const std::byte> data, std::string_view name) 
 }
 
 DepthImage ReadDepthPng(const std::filesystem::path& path) {
-  const std::vector<std::byte> bytes = internal::ReadFileBytes(path);
-  return ReadDepthPng(bytes, path.string());
+  const internal::ByteBuffer bytes = internal::ReadFileBytes(path);
+  return ReadDepthPng(bytes.span(), path.string());
 }
 
 PointCloud DepthImageToCloud(const DepthImage& image, const PinholeIntrinsics& intrinsics,

@@ -20,7 +20,7 @@ using File = std::unique_ptr<std::FILE, FileCloser>;
 
 }  // namespace
 
-std::vector<std::byte> ReadFileBytes(const std::filesystem::path& path) {
+ByteBuffer ReadFileBytes(const std::filesystem::path& path) {
   const std::string name = path.string();
   std::error_code ec;
   const std::filesystem::file_status status = std::filesystem::status(path, ec);
@@ -38,8 +38,9 @@ std::vector<std::byte> ReadFileBytes(const std::filesystem::path& path) {
     throw ParseError(name + ": " + std::to_string(size) + " bytes is larger than the limit of " +
                      std::to_string(kMaxCloudFileBytes) + " bytes");
   }
-  std::vector<std::byte> bytes(static_cast<std::size_t>(size));
-  const std::size_t got = std::fread(bytes.data(), 1, bytes.size(), file.get());
+  ByteBuffer bytes(static_cast<std::size_t>(size));
+  const std::size_t got =
+      bytes.size() == 0 ? 0 : std::fread(bytes.data(), 1, bytes.size(), file.get());
   if (got != bytes.size() || std::ferror(file.get()) != 0) {
     throw ParseError(name + ": read " + std::to_string(got) + " of " +
                      std::to_string(bytes.size()) + " bytes");
@@ -51,7 +52,8 @@ void WriteFileBytes(const std::filesystem::path& path, std::span<const std::byte
   const std::string name = path.string();
   File file(std::fopen(name.c_str(), "wb"));
   if (!file) throw std::runtime_error(name + ": cannot open for writing: " + std::strerror(errno));
-  const std::size_t put = std::fwrite(bytes.data(), 1, bytes.size(), file.get());
+  const std::size_t put =
+      bytes.size() == 0 ? 0 : std::fwrite(bytes.data(), 1, bytes.size(), file.get());
   if (put != bytes.size()) {
     throw std::runtime_error(name + ": wrote " + std::to_string(put) + " of " +
                              std::to_string(bytes.size()) + " bytes");

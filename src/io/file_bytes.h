@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
@@ -10,10 +11,25 @@
 
 namespace foothold::internal {
 
+/// A byte buffer that is not zero-filled on allocation (it is overwritten at once).
+class ByteBuffer {
+ public:
+  explicit ByteBuffer(std::size_t size)
+      : data_(std::make_unique_for_overwrite<std::byte[]>(size)), size_(size) {}
+  std::byte* data() { return data_.get(); }
+  std::span<const std::byte> span() const { return {data_.get(), size_}; }
+  std::span<std::byte> span() { return {data_.get(), size_}; }
+  std::size_t size() const { return size_; }
+
+ private:
+  std::unique_ptr<std::byte[]> data_;
+  std::size_t size_;
+};
+
 /// The bytes of a regular file of at most kMaxCloudFileBytes.
 /// @throws foothold::ParseError naming the file if it is missing, not a regular file, too large
 ///     or cannot be read.
-std::vector<std::byte> ReadFileBytes(const std::filesystem::path& path);
+ByteBuffer ReadFileBytes(const std::filesystem::path& path);
 
 /// Writes `bytes` to `path`, replacing it.
 /// @throws std::runtime_error naming the file if it cannot be written.

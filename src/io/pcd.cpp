@@ -387,10 +387,10 @@ void ReadBinaryCompressed(const PcdHeader& h, std::span<const std::byte> data,
                "LZF cannot expand " + std::to_string(compressed) + " bytes to " +
                    std::to_string(uncompressed) + " (at most 88 times)");
   }
-  std::vector<std::byte> raw(static_cast<std::size_t>(uncompressed));
+  internal::ByteBuffer raw(static_cast<std::size_t>(uncompressed));
   const std::size_t block = h.data_offset + 8;
   try {
-    LzfDecompress(data.subspan(block, static_cast<std::size_t>(compressed)), raw);
+    LzfDecompress(data.subspan(block, static_cast<std::size_t>(compressed)), raw.span());
   } catch (const ParseError& e) {
     FailAtByte(name, block, e.what());
   }
@@ -523,8 +523,8 @@ PointCloud ReadPcd(std::span<const std::byte> data, std::string_view name) {
 }
 
 PointCloud ReadPcd(const std::filesystem::path& path) {
-  const std::vector<std::byte> bytes = internal::ReadFileBytes(path);
-  return ReadPcd(bytes, path.string());
+  const internal::ByteBuffer bytes = internal::ReadFileBytes(path);
+  return ReadPcd(bytes.span(), path.string());
 }
 
 std::vector<std::byte> EncodePcd(const PointCloud& cloud) {

@@ -221,37 +221,34 @@ class BinaryReader {
   bool swap() const { return swap_; }
   const std::byte* here() const { return data_.data() + pos_; }
 
-  /// Checks that `count` items of `bytes` each remain, then skips them.
-  void Skip(std::uint64_t count, std::uint64_t bytes, const std::string& what) {
+  /// Checks that `count` items of `bytes` each remain, then skips them; `what` names them in the
+  /// error (a callable, so that no message is built on success).
+  template <typename What>
+  void Skip(std::uint64_t count, std::uint64_t bytes, const What& what) {
     if (bytes != 0 && count > remaining() / bytes) {
       FailAtByte(name_, pos_,
-                 what + ": " + std::to_string(count) + " x " + std::to_string(bytes) +
+                 what() + ": " + std::to_string(count) + " x " + std::to_string(bytes) +
                      " bytes declared, " + std::to_string(remaining()) + " bytes remain");
     }
     pos_ += static_cast<std::size_t>(count * bytes);
   }
 
-  /// Reads a list length of type s.
-  std::uint64_t ReadCount(Scalar s, const std::string& what) {
-    const std::size_t at = pos_;
-    Skip(1, static_cast<std::uint64_t>(internal::ScalarSize(s)), what);
-    const std::optional<std::uint64_t> n = internal::DecodeCount(s, swap_, data_.data() + at);
-    if (!n) FailAtByte(name_, at, what + ": negative list length");
-    return *n;
-  }
-
-  /// Skips one instance of an element with lists; returns the byte offset of each property.
+  /// Skips one instance of an element with lists; records the byte offset of each property.
   void SkipInstance(const PlyElement& e, std::vector<std::size_t>* offsets) {
     if (offsets != nullptr) offsets->clear();
     for (const PlyProperty& p : e.properties) {
       if (offsets != nullptr) offsets->push_back(pos_);
-      const std::string what = "element " + e.name + " property " + p.name;
+      const auto what = [&] { return "element " + e.name + " property " + p.name; };
+      std::uint64_t n = 1;
       if (p.is_list) {
-        const std::uint64_t n = ReadCount(p.count_scalar, what);
-        Skip(n, static_cast<std::uint64_t>(internal::ScalarSize(p.scalar)), what);
-      } else {
-        Skip(1, static_cast<std::uint64_t>(internal::ScalarSize(p.scalar)), what);
+        const std::size_t at = pos_;
+        Skip(1, static_cast<std::uint64_t>(internal::ScalarSize(p.count_scalar)), what);
+        const std::optional<std::uint64_t> count =
+            internal::DecodeCount(p.count_scalar, swap_, data_.data() + at);
+        if (!count) FailAtByte(name_, at, what() + ": negative list length");
+        n = *count;
       }
+      Skip(n, static_cast<std::uint64_t>(internal::ScalarSize(p.scalar)), what);
     }
   }
 
@@ -269,7 +266,7 @@ void ReadBinaryVertices(const PlyHeader& h, std::size_t vertex, const VertexLayo
   for (std::size_t e = 0; e < vertex; ++e) {
     const PlyElement& el = h.elements[e];
     if (!el.HasList()) {
-      reader.Skip(el.count, el.MinBytes(), "element " + el.name);
+      reader.Skip(el.count, el.MinBytes(), [&] { return "element " + el.name; });
     } else {
       for (std::uint64_t i = 0; i < el.count; ++i) reader.SkipInstance(el, nullptr);
     }
@@ -494,8 +491,8 @@ PointCloud ReadPly(std::span<const std::byte> data, std::string_view name) {
 }
 
 PointCloud ReadPly(const std::filesystem::path& path) {
-  const std::vector<std::byte> bytes = internal::ReadFileBytes(path);
-  return ReadPly(bytes, path.string());
+  const internal::ByteBuffer bytes = internal::ReadFileBytes(path);
+  return ReadPly(bytes.span(), path.string());
 }
 
 std::vector<std::byte> EncodePly(const PointCloud& cloud, PlyFormat format) {
