@@ -11,6 +11,7 @@
 
 namespace foothold {
 
+/// The cloud file formats foothold reads (PLY and PCD also written).
 enum class CloudFormat { kPcd, kPly, kDepthPng };
 
 /// "pcd", "ply" or "png".

@@ -21,6 +21,7 @@
 
 namespace foothold {
 
+/// The three PLY encodings (binary ones store values in the named byte order).
 enum class PlyFormat { kBinaryLittleEndian, kBinaryBigEndian, kAscii };
 
 /// Reads the PLY file at `path`.

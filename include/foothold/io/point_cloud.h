@@ -19,6 +19,7 @@ struct FieldInfo {
   int count = 1;       ///< Elements per point; 0 for a PLY list property (variable length).
 };
 
+/// A cloud of 3D points with its grid, sensor viewpoint, source fields and optional colour.
 struct PointCloud {
   /// Points (m). Invalid returns are NaN; an organized cloud keeps them so that the grid stays.
   std::vector<Eigen::Vector3f> points;
@@ -39,8 +40,11 @@ struct PointCloud {
   /// red/green/blue[/alpha] uchar properties are packed with alpha 255 when absent.
   std::vector<std::uint32_t> rgba;
 
+  /// Whether the cloud is a width x height grid with more than one row.
   bool IsOrganized() const { return height > 1; }
+  /// Whether the cloud has one colour per point.
   bool HasColour() const { return !rgba.empty(); }
+  /// The number of points, valid or not.
   std::size_t size() const { return points.size(); }
 };
 
