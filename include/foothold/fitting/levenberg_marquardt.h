@@ -8,17 +8,20 @@
 //     (H + lambda D) delta = -g,   H = sum_i w_i J_i^T J_i,  g = sum_i w_i f_i J_i^T,
 //     D = diag(H) clamped below at kMinRelativeDiagonal * max diag(H)
 //
-// by Cholesky, and accepts the step when it lowers F. lambda follows Nielsen's rule (Madsen,
+// by Cholesky, and accepts the step when its gain ratio q = (F - F_new) / L (L the decrease
+// predicted by the linear model) is at least kMinGainRatio = 1e-3 (Ceres' min_relative_decrease:
+// a step that realises almost none of its promise is a sign of nonlinearity, not progress).
+// lambda follows Nielsen's rule (Madsen,
 // Nielsen and Tingleff, "Methods for Non-Linear Least Squares Problems", 2nd ed., 2004, Eq. 3.16,
-// http://www2.imm.dtu.dk/pubdb/pubs/3215-full.html): after an accepted step with gain ratio
-// q = (F - F_new) / L (L the decrease predicted by the linear model),
+// http://www2.imm.dtu.dk/pubdb/pubs/3215-full.html): after an accepted step
 // lambda *= max(1/3, 1 - (2q - 1)^3) and nu = 2; after a rejected step lambda *= nu, nu *= 2.
 //
 // Stopping tests (the first that holds ends the solve):
 //  kZeroCost            F == 0                                            (exact fit)
 //  kGradientTolerance   max_i |g_i| <= gradient_tolerance                 (before a step)
 //  kParameterTolerance  |delta| <= parameter_tolerance (|a| + parameter_tolerance)
-//  kFunctionTolerance   an accepted step has F_old - F_new <= function_tolerance F_old
+//  kFunctionTolerance   an accepted step has max(F_old - F_new, L) <= function_tolerance F_old
+//                       (both the realised and the predicted decrease small)
 //  kMaxIterations       max_iterations steps (accepted or rejected) were tried
 //  kNumericalFailure    F (or H, g) is not finite at the starting point
 #pragma once
@@ -88,6 +91,7 @@ struct LmSummary {
 
 namespace internal {
 inline constexpr double kMinRelativeDiagonal = 1e-12;
+inline constexpr double kMinGainRatio = 1e-3;
 }  // namespace internal
 
 /// Minimises the cost of `problem` from `*a` (updated in place to the solution).
@@ -163,8 +167,8 @@ LmSummary SolveLevenbergMarquardt(const Problem& problem, LmVector* a, const LmO
     // = delta.(lambda D delta - g) / 2, since (H + lambda D) delta = -g.
     const double predicted = 0.5 * delta.dot(damping.cwiseProduct(delta) - g);
     const bool finite = std::isfinite(new_cost) && H_new.allFinite() && g_new.allFinite();
-    if (finite && new_cost < cost && predicted > 0.0) {
-      const double gain = (cost - new_cost) / predicted;
+    const double gain = predicted > 0.0 ? (cost - new_cost) / predicted : 0.0;
+    if (finite && new_cost < cost && gain >= internal::kMinGainRatio) {
       const double decrease = cost - new_cost;
       const double old_cost = cost;
       *a = candidate;
@@ -176,7 +180,7 @@ LmSummary SolveLevenbergMarquardt(const Problem& problem, LmVector* a, const LmO
       const double t = 2.0 * gain - 1.0;
       lambda *= std::max(1.0 / 3.0, 1.0 - t * t * t);
       nu = 2.0;
-      if (decrease <= options.function_tolerance * old_cost) {
+      if (std::max(decrease, predicted) <= options.function_tolerance * old_cost) {
         summary.termination = LmTermination::kFunctionTolerance;
         return summary;
       }
