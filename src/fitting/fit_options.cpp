@@ -1,0 +1,69 @@
+#include "foothold/fitting/fit_options.h"
+
+#include <cmath>
+#include <string>
+
+#include "foothold/common/error.h"
+
+namespace foothold {
+namespace {
+
+// The message is only built on failure: Validate runs on every fit.
+void RequireFiniteAtLeast(double value, double low, std::string_view field) {
+  if (!(std::isfinite(value) && value >= low)) {
+    ThrowInvalid(field, value, "must be finite and >= " + internal::ToText(low));
+  }
+}
+
+}  // namespace
+
+std::string_view ToString(SurfaceChoice choice) {
+  switch (choice) {
+    case SurfaceChoice::kAuto:
+      return "auto";
+    case SurfaceChoice::kPlane:
+      return "plane";
+    case SurfaceChoice::kParaboloid:
+      return "paraboloid";
+    case SurfaceChoice::kSphere:
+      return "sphere";
+    case SurfaceChoice::kCylinder:
+      return "cylinder";
+  }
+  return "unknown";
+}
+
+SurfaceChoice SurfaceChoiceFromString(std::string_view name, std::string_view field) {
+  for (SurfaceChoice c : {SurfaceChoice::kAuto, SurfaceChoice::kPlane, SurfaceChoice::kParaboloid,
+                          SurfaceChoice::kSphere, SurfaceChoice::kCylinder}) {
+    if (ToString(c) == name) return c;
+  }
+  ThrowInvalid(field, "\"" + std::string(name) + "\"",
+               "must be one of auto, plane, paraboloid, sphere, cylinder");
+}
+
+void FitOptions::Validate() const {
+  RequireFiniteAtLeast(curvature_tolerance, 0.0, "FitOptions.curvature_tolerance");
+  RequireFiniteAtLeast(curvature_significance, 0.0, "FitOptions.curvature_significance");
+  RequireValue(std::isfinite(non_paraboloid_factor) && non_paraboloid_factor > 0.0 &&
+                   non_paraboloid_factor <= 1.0,
+               "FitOptions.non_paraboloid_factor", non_paraboloid_factor, "must be in (0, 1]");
+  for (int i = 0; i < 3; ++i) {
+    if (!std::isfinite(viewpoint_W(i))) {
+      ThrowInvalid("FitOptions.viewpoint_W[" + std::to_string(i) + "]", viewpoint_W(i),
+                   "must be finite (m)");
+    }
+  }
+  RequireFiniteAtLeast(robust_scale_m, 0.0, "FitOptions.robust_scale_m");
+  RequireValue(max_points >= 0, "FitOptions.max_points", max_points, "must be >= 0 (0: all)");
+  RequireFiniteAtLeast(coincident_tolerance_m, 0.0, "FitOptions.coincident_tolerance_m");
+  RequireValue(
+      std::isfinite(collinear_tolerance) && collinear_tolerance >= 0.0 && collinear_tolerance < 1.0,
+      "FitOptions.collinear_tolerance", collinear_tolerance, "must be in [0, 1)");
+  RequireValue(max_iterations >= 1, "FitOptions.max_iterations", max_iterations, "must be >= 1");
+  RequireFiniteAtLeast(function_tolerance, 0.0, "FitOptions.function_tolerance");
+  RequireFiniteAtLeast(parameter_tolerance, 0.0, "FitOptions.parameter_tolerance");
+  RequireFiniteAtLeast(gradient_tolerance, 0.0, "FitOptions.gradient_tolerance");
+}
+
+}  // namespace foothold

@@ -1,0 +1,81 @@
+#include "point_preparation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include "outer_product.h"
+
+namespace foothold::internal {
+
+PreparedPoints PreparePoints(std::span<const Eigen::Vector3d> points_W, const FitOptions& options,
+                             int min_points) {
+  PreparedPoints out;
+  // The working copy becomes p_P in place (one allocation; the input is never modified).
+  std::vector<Eigen::Vector3d>& kept = out.p_P;
+  kept.reserve(points_W.size());
+  for (const Eigen::Vector3d& p : points_W) {
+    if (p.allFinite()) {
+      kept.push_back(p);
+    } else {
+      ++out.num_dropped;
+    }
+  }
+  if (out.num_dropped > 0 && !options.drop_non_finite) {
+    out.status = FitStatus::kNonFinitePoints;
+    return out;
+  }
+  const std::size_t max_points = static_cast<std::size_t>(options.max_points);
+  if (max_points > 0 && kept.size() > max_points) {
+    // Deterministic, evenly spread over the input order: floor(i n / max_points).
+    const std::uint64_t n = kept.size();
+    for (std::size_t i = 0; i < max_points; ++i) {
+      kept[i] = kept[static_cast<std::size_t>(static_cast<std::uint64_t>(i) * n / max_points)];
+    }
+    kept.resize(max_points);
+  }
+  if (kept.empty() || kept.size() < static_cast<std::size_t>(std::max(min_points, 1))) {
+    kept.clear();
+    out.status = FitStatus::kTooFewPoints;
+    return out;
+  }
+
+  const double n = static_cast<double>(kept.size());
+  Eigen::Vector3d m = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : kept) m += p;
+  m /= n;
+  Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
+  for (const Eigen::Vector3d& p : kept) {
+    const Eigen::Vector3d d = p - m;
+    AddOuterLower(&S, d, 1.0);
+  }
+  SymmetrizeFromLower(&S);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+  eigen.computeDirect(S);
+  const Eigen::Vector3d lambda = eigen.eigenvalues().cwiseMax(0.0);
+  out.eigenvalues = lambda;
+  out.m_W = m;
+  if (!(std::sqrt(lambda(2) / n) > options.coincident_tolerance_m)) {
+    out.status = FitStatus::kCoincidentPoints;
+    return out;
+  }
+  if (!(std::sqrt(lambda(1) / lambda(2)) > options.collinear_tolerance)) {
+    out.status = FitStatus::kCollinearPoints;
+    return out;
+  }
+  Eigen::Vector3d normal = eigen.eigenvectors().col(0).normalized();
+  if (normal.dot(options.viewpoint_W - m) < 0.0) normal = -normal;
+  const Eigen::Vector3d x =
+      (eigen.eigenvectors().col(2) - eigen.eigenvectors().col(2).dot(normal) * normal).normalized();
+  out.R_WP.col(0) = x;
+  out.R_WP.col(1) = normal.cross(x);
+  out.R_WP.col(2) = normal;
+
+  const Eigen::Matrix3d R_PW = out.R_WP.transpose();
+  for (Eigen::Vector3d& p : kept) p = R_PW * (p - m);
+  return out;
+}
+
+}  // namespace foothold::internal
