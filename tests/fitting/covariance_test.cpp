@@ -7,9 +7,9 @@
 #include <vector>
 
 #include <gtest/gtest.h>
-#include <Eigen/Eigenvalues>
 
 #include "foothold/fitting/surface_fit.h"
+#include "support/fit_truth.h"
 #include "support/surface_sampler.h"
 
 namespace foothold {
@@ -37,57 +37,6 @@ struct Case {
   SurfaceChoice choice;
   bool constrain_apex;
 };
-
-// The true normal at the fitted patch's anchor point and the fitted apex's height above the true
-// surface, each in the convention of the fit (surface_fit.h): paraboloids and planes under
-// constrain_apex anchor the apex on the line through the centroid m along the plane normal n_p
-// (the fitted apex is that anchor to first order), without it at the true apex; the sphere
-// anchors at the sphere point nearest m, the cylinder where the line m + t n_p meets it.
-struct Truth {
-  Eigen::Vector3d normal_W;
-  double apex_height_m;
-};
-
-Truth TrueValues(const Patch& patch, const Case& c, const SurfaceFit& fit,
-                 std::span<const Eigen::Vector3d> points) {
-  const Eigen::Vector3d apex = fit.X_WL.t();
-  if (c.surface != SurfaceType::kSphere && c.surface != SurfaceType::kCylinder) {
-    const Eigen::Vector3d u = patch.pose().ToLocal(apex);
-    const Eigen::Vector2d at =
-        c.constrain_apex ? Eigen::Vector2d(u.head<2>()) : Eigen::Vector2d::Zero();
-    return {patch.NormalWorld(at), u.z() - patch.Height(u.head<2>())};
-  }
-  const double k = patch.k().y();
-  const double sign = k < 0 ? 1.0 : -1.0;  // the outward (sensor-side) normal is sign * radial
-  const Eigen::Vector3d o = patch.apex_W() + patch.apex_normal_W() / k;
-  Eigen::Vector3d m = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3d& p : points) m += p;
-  m /= static_cast<double>(points.size());
-  if (c.surface == SurfaceType::kSphere) {
-    const Eigen::Vector3d radial = (m - o).normalized();
-    return {sign * radial, sign * ((apex - o).norm() - 1.0 / std::abs(k))};
-  }
-  // Cylinder: the axis a through o; the line m + t n_p, n_p the plane fit's normal toward the
-  // sensor (the origin).
-  Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
-  for (const Eigen::Vector3d& p : points) S += (p - m) * (p - m).transpose();
-  Eigen::Vector3d n = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(S).eigenvectors().col(0);
-  if (n.dot(-m) < 0) n = -n;
-  const Eigen::Vector3d a = patch.pose().R().col(0);
-  const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - a * a.transpose();
-  // |P (m + t n - o)|^2 = R^2: a quadratic in t; the root nearest m.
-  const Eigen::Vector3d w = P * (m - o);
-  const Eigen::Vector3d v = P * n;
-  const double A = v.squaredNorm();
-  const double B = 2.0 * v.dot(w);
-  const double C = w.squaredNorm() - 1.0 / (k * k);
-  const double root = std::sqrt(B * B - 4 * A * C);
-  const double t1 = (-B + root) / (2 * A);
-  const double t2 = (-B - root) / (2 * A);
-  const Eigen::Vector3d anchor = m + (std::abs(t1) < std::abs(t2) ? t1 : t2) * n;
-  const Eigen::Vector3d radial = (P * (anchor - o)).normalized();
-  return {sign * radial, sign * ((P * (apex - o)).norm() - 1.0 / std::abs(k))};
-}
 
 // Empirical against mean reported variance of: the curvature(s), the normal's tilt about the
 // fitted local x and y (against the true normal at the anchor), the apex height and, without the
@@ -164,7 +113,8 @@ TEST(Covariance, MatchesTheMonteCarloSpreadWithinAFactorOf1_5) {
       const SurfaceFit fit = FitSurface(points, options);
       ASSERT_TRUE(fit.has_covariance) << c.name;
       ASSERT_EQ(fit.surface, c.surface) << c.name << " trial " << t;
-      const Truth truth = TrueValues(patch, c, fit, points);
+      const test::FitTruth truth =
+          test::TrueAnchorValues(patch, c.constrain_apex, fit.X_WL, points);
       const Eigen::Matrix3d R = fit.X_WL.R();
       const Eigen::Vector3d m = R.transpose() * truth.normal_W;
       const Eigen::Vector3d d = R.transpose() * (fit.X_WL.t() - patch.apex_W());

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 
 #include "foothold/geometry/so3.h"
 #include "foothold/patch/sampling.h"

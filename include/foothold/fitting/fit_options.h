@@ -71,7 +71,12 @@ struct FitOptions {
   /// kAuto takes a sphere or cylinder instead of the paraboloid only when its residual standard
   /// error s = sqrt(sum d_i^2 / (n - p)) (d_i the first-order point distance, p the number of
   /// fitted parameters) satisfies s_other <= non_paraboloid_factor * s_paraboloid; between a
-  /// sphere and a cylinder that both qualify, the smaller s wins. In (0, 1].
+  /// sphere and a cylinder that both qualify, the smaller s wins; a noise-free paraboloid (s at
+  /// rounding level) stays one (s_other must also be 1e-9 m lower). In (0, 1]. With 1, the extra
+  /// freedom of a sphere or cylinder wins on noise (60% of noisy 50-point planes come out round);
+  /// 0.9 keeps every plane and paraboloid tested, and takes a sphere or cylinder once its cap is
+  /// big enough to tell (10 cm patches, 2.4 mm noise: |k| r = 0.95 always, 0.8 in 15%, 0.5
+  /// never; a circular paraboloid fits those as well): tests/fitting/auto_choice_test.cpp.
   double non_paraboloid_factor = 0.9;
 
   /// The sensor position (m, world frame). The fitted local z axis (the patch normal) points to
