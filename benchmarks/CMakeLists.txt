@@ -1,10 +1,16 @@
 find_package(benchmark REQUIRED)
+# Ceres, for fit_benchmark's comparison only (optional).
+find_package(Ceres QUIET)
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_benchmark.cpp)
 foreach(source ${BENCH_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
   foothold_set_target_options(${name})
   target_link_libraries(${name} PRIVATE foothold benchmark::benchmark)
+  if(name STREQUAL "fit_benchmark" AND Ceres_FOUND)
+    target_link_libraries(${name} PRIVATE Ceres::ceres)
+    target_compile_definitions(${name} PRIVATE FOOTHOLD_HAVE_CERES=1)
+  endif()
 endforeach()
 
 # contact_benchmark compares against the paper's SQP (NLopt's SLSQP) when NLopt is installed.
