@@ -32,7 +32,7 @@ echo "== footholds of a 20 x 10 cm sole on each patch, with positive residuals f
 python3 - "$out/contacts.json" <<'PY'
 import json, sys
 doc = json.load(open(sys.argv[1]))
-for i, c in enumerate(doc["patches"]):
+for i, c in enumerate(doc["contacts"]):
     k = c.get("contact")
     if k is None:
         print(f"patch {i}: no contact ({c.get('reason')})")

@@ -54,14 +54,14 @@ bool RunContact(const ContactArgs& args) {
   }
   nlohmann::json out;
   out["foot"] = foot->Description();
-  out["patches"] = nlohmann::json::array();
+  out["contacts"] = nlohmann::json::array();
   bool any = false;
   for (std::size_t i = 0; i < file.patches.size(); ++i) {
     const ContactAnalysis analysis = AnalyzeContact(file.patches[i].patch, *foot, query);
     any = any || analysis.contact.has_value();
     nlohmann::json j = ContactToJson(analysis);
     j["patch"] = i;
-    out["patches"].push_back(std::move(j));
+    out["contacts"].push_back(std::move(j));
   }
   std::cout << out.dump(2) << "\n";
   return any;
