@@ -6,6 +6,9 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/setup.sh"
 jobs=$(nproc)
 
+echo "== format (clang-format, .clang-format)"
+(cd "$root" && git ls-files '*.cpp' '*.h' | xargs clang-format --dry-run -Werror)
+
 echo "== build (Release)"
 "$root/scripts/build.sh" "$root/build"
 echo "== tests (Release)"

@@ -19,7 +19,8 @@ void RequireFinite(const Eigen::Vector3d& v, const char* field) {
 
 }  // namespace
 
-Pose::Pose() : r_(Eigen::Vector3d::Zero()), t_(Eigen::Vector3d::Zero()), R_(Eigen::Matrix3d::Identity()) {}
+Pose::Pose()
+    : r_(Eigen::Vector3d::Zero()), t_(Eigen::Vector3d::Zero()), R_(Eigen::Matrix3d::Identity()) {}
 
 Pose::Pose(const Eigen::Vector3d& r, const Eigen::Vector3d& t) : r_(r), t_(t) {
   RequireFinite(r, "Pose.r");

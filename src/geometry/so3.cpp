@@ -12,10 +12,10 @@ namespace {
 constexpr double kSeriesAngle = 0.1;
 
 struct ExpCoefficients {
-  double alpha;    // sin(t)/t
-  double beta;     // (1 - cos(t))/t^2
-  double dalpha;   // (d alpha/dt)/t
-  double dbeta;    // (d beta/dt)/t
+  double alpha;   // sin(t)/t
+  double beta;    // (1 - cos(t))/t^2
+  double dalpha;  // (d alpha/dt)/t
+  double dbeta;   // (d beta/dt)/t
 };
 
 ExpCoefficients Coefficients(double theta) {

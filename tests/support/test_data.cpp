@@ -23,8 +23,8 @@ std::filesystem::path BinaryDir() { return FOOTHOLD_BINARY_DIR; }
 
 std::filesystem::path MakeTempDir(const std::string& name) {
   std::random_device rd;
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("foothold_" + name + "_" + std::to_string(rd()));
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("foothold_" + name + "_" + std::to_string(rd()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

@@ -24,12 +24,12 @@ std::filesystem::path MakeTempDir(const std::string& name);
 }  // namespace foothold::test
 
 /// Declares `var` as the real cloud `file`, or skips (or fails, in CI) the test when missing.
-#define FOOTHOLD_REAL_DATA_FILE(var, file)                                                 \
-  const std::filesystem::path var = ::foothold::test::RealDataDir() / (file);              \
-  if (::foothold::test::RealDataDir().empty() || !std::filesystem::exists(var)) {          \
-    if (::foothold::test::RealDataRequired()) {                                             \
+#define FOOTHOLD_REAL_DATA_FILE(var, file)                                                   \
+  const std::filesystem::path var = ::foothold::test::RealDataDir() / (file);                \
+  if (::foothold::test::RealDataDir().empty() || !std::filesystem::exists(var)) {            \
+    if (::foothold::test::RealDataRequired()) {                                              \
       FAIL() << "real data file " << (file) << " is missing (FOOTHOLD_REQUIRE_REAL_DATA=1)"; \
-    }                                                                                       \
-    GTEST_SKIP() << "real data file " << (file)                                             \
-                 << " not found: set FOOTHOLD_REAL_DATA or add ../shared/data/real";        \
+    }                                                                                        \
+    GTEST_SKIP() << "real data file " << (file)                                              \
+                 << " not found: set FOOTHOLD_REAL_DATA or add ../shared/data/real";         \
   }
