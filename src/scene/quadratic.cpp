@@ -27,14 +27,18 @@ QuadraticRoots SolveHalfQuadratic(double a, double h, double c) {
 }
 
 void RequireValidRay(const Ray& ray) {
+  // Cheap when valid: the messages are built only on failure (this runs for every ray).
+  if (ray.origin_W.allFinite() && ray.direction_W.allFinite() &&
+      ray.direction_W.squaredNorm() > 0.0) {
+    return;
+  }
   for (int i = 0; i < 3; ++i) {
     RequireValue(std::isfinite(ray.origin_W(i)), "Ray.origin_W[" + std::to_string(i) + "]",
                  ray.origin_W(i), "must be finite (m)");
     RequireValue(std::isfinite(ray.direction_W(i)), "Ray.direction_W[" + std::to_string(i) + "]",
                  ray.direction_W(i), "must be finite");
   }
-  RequireValue(ray.direction_W.squaredNorm() > 0.0, "Ray.direction_W", ray.direction_W.norm(),
-               "must not be the zero vector");
+  ThrowInvalid("Ray.direction_W", ray.direction_W.norm(), "must not be the zero vector");
 }
 
 }  // namespace foothold::internal
