@@ -21,10 +21,30 @@ find_package(nanoflann REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PNG REQUIRED)
 
+# The HTML viewer inlines three.js: the npm package three@0.147.0 (the last release that ships the
+# classic build/three.min.js together with examples/js/controls/OrbitControls.js).
+include(EmbedFile)
+set(FOOTHOLD_THREEJS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/build/npm/node_modules/three" CACHE PATH
+    "The npm package three@0.147.0, installed by scripts/setup.sh")
+if(NOT EXISTS "${FOOTHOLD_THREEJS_DIR}/build/three.min.js" OR
+   NOT EXISTS "${FOOTHOLD_THREEJS_DIR}/examples/js/controls/OrbitControls.js")
+  message(FATAL_ERROR "three.js (npm three@0.147.0) is missing from ${FOOTHOLD_THREEJS_DIR}. "
+                      "Run scripts/setup.sh, which installs it with npm (or point "
+                      "FOOTHOLD_THREEJS_DIR at an installed three@0.147.0).")
+endif()
+file(READ "${FOOTHOLD_THREEJS_DIR}/package.json" FOOTHOLD_THREEJS_PACKAGE)
+if(NOT FOOTHOLD_THREEJS_PACKAGE MATCHES "\"version\": \"0\\.147\\.0\"")
+  message(FATAL_ERROR "${FOOTHOLD_THREEJS_DIR} is not three@0.147.0: run scripts/setup.sh")
+endif()
+
 # The library: every source under src/ (one concept per file).
 file(GLOB_RECURSE FOOTHOLD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(foothold ${FOOTHOLD_SOURCES})
 add_library(foothold::foothold ALIAS foothold)
+foothold_embed_file(foothold "${FOOTHOLD_THREEJS_DIR}/build/three.min.js" kThreeMinJs)
+foothold_embed_file(foothold "${FOOTHOLD_THREEJS_DIR}/examples/js/controls/OrbitControls.js"
+                    kOrbitControlsJs)
+foothold_embed_file(foothold "${CMAKE_CURRENT_SOURCE_DIR}/src/view/viewer.js" kViewerJs)
 foothold_set_target_options(foothold)
 target_include_directories(foothold
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>

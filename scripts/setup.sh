@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Installs every dependency of foothold from Debian 12 packages. Idempotent and quiet: it only
-# calls apt-get when a package is missing. Run as root (or with sudo available).
+# Installs every dependency of foothold from Debian 12 packages, and three.js (for the HTML viewer)
+# from npm into build/npm. Idempotent and quiet: it only calls apt-get or npm when something is
+# missing. Run as root (or with sudo available).
 set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
 
 packages=(
   # build
@@ -15,19 +17,29 @@ packages=(
   libclang-rt-14-dev
   # Python module
   python3-dev python3-numpy python3-pytest pybind11-dev
+  # HTML viewer: its end-to-end test screenshots pages with headless Chromium
+  chromium
 )
+# npm installs three.js for the viewer (below); a Node.js from elsewhere may already bring it.
+command -v npm >/dev/null || packages+=(npm)
 
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-if ((${#missing[@]} == 0)); then
-  exit 0
+if ((${#missing[@]} > 0)); then
+  sudo=""
+  if [[ $(id -u) -ne 0 ]]; then sudo="sudo"; fi
+  echo "setup: installing ${missing[*]}" >&2
+  export DEBIAN_FRONTEND=noninteractive
+  $sudo apt-get update -qq
+  $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
-sudo=""
-if [[ $(id -u) -ne 0 ]]; then sudo="sudo"; fi
-echo "setup: installing ${missing[*]}" >&2
-export DEBIAN_FRONTEND=noninteractive
-$sudo apt-get update -qq
-$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+# three.js for the HTML viewer, inlined into the library at build time (CMakeLists.txt).
+three="$root/build/npm/node_modules/three"
+if ! grep -q '"version": "0.147.0"' "$three/package.json" 2>/dev/null; then
+  echo "setup: installing three@0.147.0 into $root/build/npm" >&2
+  npm install --prefix "$root/build/npm" --no-save --no-package-lock --no-audit --no-fund \
+    --loglevel=error three@0.147.0 >/dev/null
+fi
