@@ -1,0 +1,149 @@
+#include "view/map_geometry.h"
+
+#include <cmath>
+#include <regex>
+#include <stdexcept>
+#include <string>
+
+namespace foothold::internal {
+namespace {
+
+std::optional<Eigen::Vector3d> Vector3(const nlohmann::json& value) {
+  if (!value.is_array() || value.size() != 3) return std::nullopt;
+  Eigen::Vector3d v;
+  for (int i = 0; i < 3; ++i) {
+    if (!value[i].is_number()) return std::nullopt;
+    v(i) = value[i].get<double>();
+  }
+  if (!v.allFinite()) return std::nullopt;
+  return v;
+}
+
+std::optional<std::vector<double>> Numbers(const nlohmann::json& value) {
+  if (!value.is_array()) return std::nullopt;
+  std::vector<double> out;
+  for (const nlohmann::json& x : value) {
+    if (!x.is_number()) return std::nullopt;
+    out.push_back(x.get<double>());
+  }
+  return out;
+}
+
+std::optional<Pose> PoseOf(const nlohmann::json& object) {
+  if (!object.is_object() || !object.contains("r") || !object.contains("t")) return std::nullopt;
+  const std::optional<Eigen::Vector3d> r = Vector3(object["r"]);
+  const std::optional<Eigen::Vector3d> t = Vector3(object["t"]);
+  if (!r || !t) return std::nullopt;
+  return Pose(*r, *t);
+}
+
+}  // namespace
+
+FootSpec ParseFootSpec(const nlohmann::json& foot) {
+  FootSpec spec;
+  if (!foot.is_string()) return spec;
+  static const std::regex kRect(R"(^\s*rect:([0-9.eE+-]+)x([0-9.eE+-]+)\s*$)");
+  static const std::regex kSphere(R"(^\s*sphere:([0-9.eE+-]+)\s*$)");
+  const std::string text = foot.get<std::string>();
+  std::smatch match;
+  try {
+    if (std::regex_match(text, match, kRect)) {
+      const double length = std::stod(match[1]), width = std::stod(match[2]);
+      if (length > 0 && width > 0 && std::isfinite(length) && std::isfinite(width)) {
+        spec.type = FootSpec::Type::kRectangle;
+        spec.half_length_m = 0.5 * length;
+        spec.half_width_m = 0.5 * width;
+      }
+    } else if (std::regex_match(text, match, kSphere)) {
+      const double radius = std::stod(match[1]);
+      if (radius > 0 && std::isfinite(radius)) {
+        spec.type = FootSpec::Type::kSphere;
+        spec.radius_m = radius;
+      }
+    }
+  } catch (const std::exception&) {
+    // std::stod rejects text such as "1e+" that the pattern lets through: not understood.
+  }
+  return spec;
+}
+
+std::optional<Patch> PatchFromMapEntry(const nlohmann::json& entry) {
+  if (!entry.is_object()) return std::nullopt;
+  for (const char* key : {"surface", "boundary", "d", "r", "t"}) {
+    if (!entry.contains(key)) return std::nullopt;
+  }
+  if (!entry["surface"].is_string() || !entry["boundary"].is_string()) return std::nullopt;
+  const std::optional<std::vector<double>> d = Numbers(entry["d"]);
+  std::optional<std::vector<double>> k =
+      entry.contains("k") ? Numbers(entry["k"]) : std::vector<double>{0.0, 0.0};
+  const std::optional<Pose> X_WL = PoseOf(entry);
+  if (!d || !k || !X_WL) return std::nullopt;
+  try {
+    const SurfaceType surface = SurfaceTypeFromString(entry["surface"].get<std::string>());
+    const Boundary boundary =
+        Boundary::FromParameters(BoundaryTypeFromString(entry["boundary"].get<std::string>()), *d);
+    return Patch::FromCurvatureList(surface, *k, boundary, *X_WL);
+  } catch (const std::invalid_argument&) {
+    return std::nullopt;  // the view skips what the library would reject
+  }
+}
+
+std::optional<Pose> ContactPose(const nlohmann::json& entry) {
+  if (!entry.is_object() || !entry.contains("contact") || !entry["contact"].is_object()) {
+    return std::nullopt;
+  }
+  const nlohmann::json& contact = entry["contact"];
+  if (!contact.contains("pose")) return std::nullopt;
+  return PoseOf(contact["pose"]);
+}
+
+std::vector<Eigen::Vector3d> ContactPoints(const nlohmann::json& entry) {
+  std::vector<Eigen::Vector3d> points;
+  if (!entry.is_object() || !entry.contains("contact") || !entry["contact"].is_object()) {
+    return points;
+  }
+  const nlohmann::json& contact = entry["contact"];
+  if (!contact.contains("points_world") || !contact["points_world"].is_array()) return points;
+  for (const nlohmann::json& p : contact["points_world"]) {
+    if (const std::optional<Eigen::Vector3d> v = Vector3(p)) points.push_back(*v);
+  }
+  return points;
+}
+
+WorldMesh PatchMesh(const Patch& patch, double lift_m, int rings, int perimeter) {
+  WorldMesh mesh;
+  const std::vector<Eigen::Vector2d> boundary = patch.boundary().SamplePerimeter(perimeter);
+  const int n = static_cast<int>(boundary.size());
+  auto add_vertex = [&](const Eigen::Vector2d& u) {
+    const Eigen::Vector3d p_L = patch.SurfacePointLocal(u) + lift_m * patch.NormalLocal(u);
+    mesh.vertices_W.push_back(patch.pose().ToWorld(p_L));
+  };
+  add_vertex(Eigen::Vector2d::Zero());
+  for (int j = 1; j <= rings; ++j) {
+    for (const Eigen::Vector2d& b : boundary) add_vertex(b * (static_cast<double>(j) / rings));
+  }
+  auto at = [n](int j, int i) { return j == 0 ? 0 : 1 + (j - 1) * n + (i % n); };
+  for (int i = 0; i < n; ++i) mesh.triangles.push_back({0, at(1, i), at(1, i + 1)});
+  for (int j = 1; j < rings; ++j) {
+    for (int i = 0; i < n; ++i) {
+      mesh.triangles.push_back({at(j, i), at(j + 1, i), at(j + 1, i + 1)});
+      mesh.triangles.push_back({at(j, i), at(j + 1, i + 1), at(j, i + 1)});
+    }
+  }
+  for (int i = 0; i < n; ++i) mesh.outline.push_back(at(rings, i));
+  return mesh;
+}
+
+WorldMesh SoleMesh(const FootSpec& foot, const Pose& X_WF, double lift_m) {
+  WorldMesh mesh;
+  const double hx = foot.half_length_m, hy = foot.half_width_m;
+  for (const Eigen::Vector2d& c : {Eigen::Vector2d(hx, hy), Eigen::Vector2d(-hx, hy),
+                                   Eigen::Vector2d(-hx, -hy), Eigen::Vector2d(hx, -hy)}) {
+    mesh.vertices_W.push_back(X_WF.ToWorld(Eigen::Vector3d(c.x(), c.y(), lift_m)));
+  }
+  mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
+  mesh.outline = {0, 1, 2, 3};
+  return mesh;
+}
+
+}  // namespace foothold::internal
