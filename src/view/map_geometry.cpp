@@ -1,9 +1,11 @@
 #include "view/map_geometry.h"
 
+#include <charconv>
 #include <cmath>
-#include <regex>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <system_error>
 
 namespace foothold::internal {
 namespace {
@@ -37,32 +39,36 @@ std::optional<Pose> PoseOf(const nlohmann::json& object) {
   return Pose(*r, *t);
 }
 
+/// The whole of `text` as a finite number > 0.
+std::optional<double> PositiveNumber(std::string_view text) {
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  if (!(value > 0.0) || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
 }  // namespace
 
 FootSpec ParseFootSpec(const nlohmann::json& foot) {
   FootSpec spec;
   if (!foot.is_string()) return spec;
-  static const std::regex kRect(R"(^\s*rect:([0-9.eE+-]+)x([0-9.eE+-]+)\s*$)");
-  static const std::regex kSphere(R"(^\s*sphere:([0-9.eE+-]+)\s*$)");
-  const std::string text = foot.get<std::string>();
-  std::smatch match;
-  try {
-    if (std::regex_match(text, match, kRect)) {
-      const double length = std::stod(match[1]), width = std::stod(match[2]);
-      if (length > 0 && width > 0 && std::isfinite(length) && std::isfinite(width)) {
-        spec.type = FootSpec::Type::kRectangle;
-        spec.half_length_m = 0.5 * length;
-        spec.half_width_m = 0.5 * width;
-      }
-    } else if (std::regex_match(text, match, kSphere)) {
-      const double radius = std::stod(match[1]);
-      if (radius > 0 && std::isfinite(radius)) {
-        spec.type = FootSpec::Type::kSphere;
-        spec.radius_m = radius;
-      }
+  const std::string& text = foot.get_ref<const std::string&>();
+  if (text.starts_with("rect:")) {
+    const std::size_t x = text.find('x', 5);
+    if (x == std::string::npos) return spec;
+    const std::optional<double> length = PositiveNumber(std::string_view(text).substr(5, x - 5));
+    const std::optional<double> width = PositiveNumber(std::string_view(text).substr(x + 1));
+    if (length && width) {
+      spec.type = FootSpec::Type::kRectangle;
+      spec.half_length_m = 0.5 * *length;
+      spec.half_width_m = 0.5 * *width;
     }
-  } catch (const std::exception&) {
-    // std::stod rejects text such as "1e+" that the pattern lets through: not understood.
+  } else if (text.starts_with("sphere:")) {
+    if (const std::optional<double> radius = PositiveNumber(std::string_view(text).substr(7))) {
+      spec.type = FootSpec::Type::kSphere;
+      spec.radius_m = *radius;
+    }
   }
   return spec;
 }
