@@ -1,5 +1,8 @@
 #include "view/map_geometry.h"
 
+#include "foothold/io/patch_json.h"
+#include "foothold/patch/sampling.h"
+
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
@@ -19,16 +22,6 @@ std::optional<Eigen::Vector3d> Vector3(const nlohmann::json& value) {
   }
   if (!v.allFinite()) return std::nullopt;
   return v;
-}
-
-std::optional<std::vector<double>> Numbers(const nlohmann::json& value) {
-  if (!value.is_array()) return std::nullopt;
-  std::vector<double> out;
-  for (const nlohmann::json& x : value) {
-    if (!x.is_number()) return std::nullopt;
-    out.push_back(x.get<double>());
-  }
-  return out;
 }
 
 std::optional<Pose> PoseOf(const nlohmann::json& object) {
@@ -74,23 +67,10 @@ FootSpec ParseFootSpec(const nlohmann::json& foot) {
 }
 
 std::optional<Patch> PatchFromMapEntry(const nlohmann::json& entry) {
-  if (!entry.is_object()) return std::nullopt;
-  for (const char* key : {"surface", "boundary", "d", "r", "t"}) {
-    if (!entry.contains(key)) return std::nullopt;
-  }
-  if (!entry["surface"].is_string() || !entry["boundary"].is_string()) return std::nullopt;
-  const std::optional<std::vector<double>> d = Numbers(entry["d"]);
-  std::optional<std::vector<double>> k =
-      entry.contains("k") ? Numbers(entry["k"]) : std::vector<double>{0.0, 0.0};
-  const std::optional<Pose> X_WL = PoseOf(entry);
-  if (!d || !k || !X_WL) return std::nullopt;
   try {
-    const SurfaceType surface = SurfaceTypeFromString(entry["surface"].get<std::string>());
-    const Boundary boundary =
-        Boundary::FromParameters(BoundaryTypeFromString(entry["boundary"].get<std::string>()), *d);
-    return Patch::FromCurvatureList(surface, *k, boundary, *X_WL);
+    return PatchFromJson(entry);
   } catch (const std::invalid_argument&) {
-    return std::nullopt;  // the view skips what the library would reject
+    return std::nullopt;  // the view leaves out what the library rejects
   }
 }
 
@@ -116,28 +96,19 @@ std::vector<Eigen::Vector3d> ContactPoints(const nlohmann::json& entry) {
   return points;
 }
 
-WorldMesh PatchMesh(const Patch& patch, double lift_m, int rings, int perimeter) {
-  WorldMesh mesh;
-  const std::vector<Eigen::Vector2d> boundary = patch.boundary().SamplePerimeter(perimeter);
-  const int n = static_cast<int>(boundary.size());
-  auto add_vertex = [&](const Eigen::Vector2d& u) {
-    const Eigen::Vector3d p_L = patch.SurfacePointLocal(u) + lift_m * patch.NormalLocal(u);
-    mesh.vertices_W.push_back(patch.pose().ToWorld(p_L));
-  };
-  add_vertex(Eigen::Vector2d::Zero());
-  for (int j = 1; j <= rings; ++j) {
-    for (const Eigen::Vector2d& b : boundary) add_vertex(b * (static_cast<double>(j) / rings));
+WorldMesh PatchMesh(const Patch& patch, double lift_m, int resolution) {
+  const TriangleMesh mesh = MakeMesh(patch, resolution);
+  WorldMesh out;
+  out.triangles = mesh.triangles;
+  out.vertices_W.reserve(mesh.vertices_W.size());
+  for (const Eigen::Vector3d& v_W : mesh.vertices_W) {
+    const Eigen::Vector2d u_L = patch.pose().ToLocal(v_W).head<2>();
+    out.vertices_W.push_back(v_W + lift_m * patch.NormalWorld(u_L));
   }
-  auto at = [n](int j, int i) { return j == 0 ? 0 : 1 + (j - 1) * n + (i % n); };
-  for (int i = 0; i < n; ++i) mesh.triangles.push_back({0, at(1, i), at(1, i + 1)});
-  for (int j = 1; j < rings; ++j) {
-    for (int i = 0; i < n; ++i) {
-      mesh.triangles.push_back({at(j, i), at(j + 1, i), at(j + 1, i + 1)});
-      mesh.triangles.push_back({at(j, i), at(j + 1, i + 1), at(j, i + 1)});
-    }
-  }
-  for (int i = 0; i < n; ++i) mesh.outline.push_back(at(rings, i));
-  return mesh;
+  // MakeMesh's outer ring (sampling.h): vertices 1 + (R - 1) M + j, j = 0..M-1, M = 8 R.
+  const int m = 8 * resolution;
+  for (int j = 0; j < m; ++j) out.outline.push_back(1 + (resolution - 1) * m + j);
+  return out;
 }
 
 WorldMesh SoleMesh(const FootSpec& foot, const Pose& X_WF, double lift_m) {

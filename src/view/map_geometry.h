@@ -25,7 +25,8 @@ struct FootSpec {
 /// kNone when `foot` is missing or not understood.
 FootSpec ParseFootSpec(const nlohmann::json& foot);
 
-/// The patch of a map entry, or nothing when its fields are missing or invalid.
+/// The patch of a map entry (PatchFromJson, patch_json.h), or nothing when its fields are
+/// missing or invalid.
 std::optional<Patch> PatchFromMapEntry(const nlohmann::json& entry);
 /// The contact pose X_WF of a map entry ("contact": {"pose": {"r", "t"}}), if any.
 std::optional<Pose> ContactPose(const nlohmann::json& entry);
@@ -39,11 +40,10 @@ struct WorldMesh {
   std::vector<int> outline;                   ///< The boundary loop, vertex indices.
 };
 
-/// The patch surface over its boundary, as `rings` rings of `perimeter` points scaled from the
-/// apex to the boundary (every boundary is convex and contains the apex), each vertex moved
-/// `lift_m` along the surface normal (toward the sensor) so that the points under it do not
-/// show through.
-WorldMesh PatchMesh(const Patch& patch, double lift_m, int rings = 12, int perimeter = 64);
+/// The patch's drawing mesh (MakeMesh, sampling.h) with each vertex moved `lift_m` along the
+/// surface normal (toward the sensor) so that the points under it do not show through, and the
+/// boundary loop.
+WorldMesh PatchMesh(const Patch& patch, double lift_m, int resolution = 12);
 
 /// A rectangle sole: its four corners in the contact pose's xy plane, lifted along its z.
 WorldMesh SoleMesh(const FootSpec& foot, const Pose& X_WF, double lift_m);

@@ -197,7 +197,7 @@ void WritePngView(const std::filesystem::path& path, const PointCloud& cloud,
   for (const nlohmann::json& entry : entries) {
     patches.push_back(internal::PatchFromMapEntry(entry));
     if (patches.back()) {
-      for (const Eigen::Vector3d& v : internal::PatchMesh(*patches.back(), 0.0, 1, 16).vertices_W) {
+      for (const Eigen::Vector3d& v : internal::PatchMesh(*patches.back(), 0.0, 2).vertices_W) {
         bounds.extend(v);
       }
     }

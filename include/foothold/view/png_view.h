@@ -8,8 +8,9 @@
 // "up"), turned 25 degrees about "up", with a 45 degree field of view. Drawn are
 //  - every valid cloud point, coloured by height along "up" (dark blue to yellow between the
 //    2nd and 98th height percentiles);
-//  - each patch as a red Lambert-shaded surface with a dark red boundary, lifted by 0.8% of
-//    the bounds' diagonal along its normals so that the noisy points under it do not hide it;
+//  - each patch (MakeMesh, sampling.h) as a red Lambert-shaded surface with a dark red
+//    boundary, lifted by 0.8% of the bounds' diagonal along its normals so that the noisy
+//    points under it do not hide it;
 //  - each contact's sole in green (a rectangle in the contact pose's xy plane, or a sphere
 //    resting on the pose's origin) and its contact points as yellow dots.
 // Patches and contacts whose fields are missing or invalid are left out. The picture is
