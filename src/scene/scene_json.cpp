@@ -1,5 +1,6 @@
 #include "foothold/scene/scene_json.h"
 
+#include <cmath>
 #include <type_traits>
 
 namespace foothold {
@@ -116,7 +117,8 @@ nlohmann::json ScanTruthToJson(const Terrain& terrain, const DepthCamera& camera
   nlohmann::json normals = nlohmann::json::array();
   normals.get_ref<nlohmann::json::array_t&>().reserve(3 * scan.normal_W.size());
   for (const Eigen::Vector3f& n : scan.normal_W) {
-    for (int i = 0; i < 3; ++i) normals.push_back(n(i));
+    // Rounded to 1e-6 to keep the file small (about 9 characters a component).
+    for (int i = 0; i < 3; ++i) normals.push_back(std::round(1e6 * n(i)) / 1e6);
   }
   return {{"frame", "world"},
           {"up", {0.0, 0.0, 1.0}},

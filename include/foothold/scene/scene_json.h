@@ -20,7 +20,8 @@
 //                      "out_of_range": n},
 //    "pixels": {"width": w, "height": h,
 //               "primitive_id": [w h ints, row-major, -1 for no hit],
-//               "normal": [3 w h floats nx, ny, nz per pixel (W), 0 0 0 for no hit]}}
+//               "normal": [3 w h numbers nx, ny, nz per pixel (W, rounded to 1e-6), 0 0 0
+//                          for no hit]}}
 #pragma once
 
 #include <cstdint>
