@@ -1,14 +1,15 @@
 #include "view/map_geometry.h"
 
+#include "foothold/contact/foot_factory.h"
+#include "foothold/contact/rectangular_foot.h"
+#include "foothold/contact/spherical_foot.h"
 #include "foothold/io/patch_json.h"
 #include "foothold/patch/sampling.h"
 
-#include <charconv>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <string>
-#include <string_view>
-#include <system_error>
 
 namespace foothold::internal {
 namespace {
@@ -32,36 +33,24 @@ std::optional<Pose> PoseOf(const nlohmann::json& object) {
   return Pose(*r, *t);
 }
 
-/// The whole of `text` as a finite number > 0.
-std::optional<double> PositiveNumber(std::string_view text) {
-  double value = 0.0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error != std::errc() || end != text.data() + text.size()) return std::nullopt;
-  if (!(value > 0.0) || !std::isfinite(value)) return std::nullopt;
-  return value;
-}
-
 }  // namespace
 
 FootSpec ParseFootSpec(const nlohmann::json& foot) {
   FootSpec spec;
   if (!foot.is_string()) return spec;
-  const std::string& text = foot.get_ref<const std::string&>();
-  if (text.starts_with("rect:")) {
-    const std::size_t x = text.find('x', 5);
-    if (x == std::string::npos) return spec;
-    const std::optional<double> length = PositiveNumber(std::string_view(text).substr(5, x - 5));
-    const std::optional<double> width = PositiveNumber(std::string_view(text).substr(x + 1));
-    if (length && width) {
-      spec.type = FootSpec::Type::kRectangle;
-      spec.half_length_m = 0.5 * *length;
-      spec.half_width_m = 0.5 * *width;
-    }
-  } else if (text.starts_with("sphere:")) {
-    if (const std::optional<double> radius = PositiveNumber(std::string_view(text).substr(7))) {
-      spec.type = FootSpec::Type::kSphere;
-      spec.radius_m = *radius;
-    }
+  std::unique_ptr<Foot> parsed;
+  try {
+    parsed = ParseFoot(foot.get_ref<const std::string&>());
+  } catch (const std::invalid_argument&) {
+    return spec;  // not understood: no sole drawn
+  }
+  if (const auto* rect = dynamic_cast<const RectangularFoot*>(parsed.get())) {
+    spec.type = FootSpec::Type::kRectangle;
+    spec.half_length_m = 0.5 * rect->length_m();
+    spec.half_width_m = 0.5 * rect->width_m();
+  } else if (const auto* sphere = dynamic_cast<const SphericalFoot*>(parsed.get())) {
+    spec.type = FootSpec::Type::kSphere;
+    spec.radius_m = sphere->radius_m();
   }
   return spec;
 }

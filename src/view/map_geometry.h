@@ -14,7 +14,8 @@
 
 namespace foothold::internal {
 
-/// The foot of map["foot"]: "rect:LxW" (a sole L m long, W m wide) or "sphere:R".
+/// The foot of map["foot"] as ParseFoot reads it (foot_factory.h): "rect:LxW" (a sole L m long,
+/// W m wide) or "sphere:R".
 struct FootSpec {
   enum class Type { kNone, kRectangle, kSphere };
   Type type = Type::kNone;
