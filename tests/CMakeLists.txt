@@ -1,7 +1,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
-# Debian's VTK (pulled in by PCL io) names MPI::MPI_C in its link interface without finding MPI;
-# an empty stand-in lets targets link PCL when MPI is not installed.
+# PCL's io links VTK, whose VTK::mpi target needs MPI::MPI_C; without it the generate step fails
+# as soon as a *_pcl_test links PCL. Finding MPI's C component needs the C language; where MPI is
+# not installed an empty stand-in target lets the tests link.
+enable_language(C)
+find_package(MPI QUIET COMPONENTS C)
 if(NOT TARGET MPI::MPI_C)
   add_library(MPI::MPI_C INTERFACE IMPORTED)
 endif()

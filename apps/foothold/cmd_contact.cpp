@@ -1,12 +1,6 @@
 // foothold contact --patch FILE --foot rect:LxW|sphere:R [--yaw RAD] [--heading X,Y,Z]
 //                  [--offset X,Y] [--cloud CLOUD] [--tolerance M] [--residual-threshold M]
 // The contact analysis of one foot on every patch of a patch file, as JSON (contact_json.h).
-//
-// It needs the patch JSON reader (foothold/io/patch_json.h, branch geom-model) and the cloud
-// reader (foothold/io/cloud_io.h, branch io); until both are merged this file compiles to
-// nothing. Wiring (by the lead, at merge): declare `void RegisterContact(CLI::App& app);` in
-// commands.h and call it from main.cpp.
-#if __has_include("foothold/io/patch_json.h") && __has_include("foothold/io/cloud_io.h")
 
 #include <iostream>
 #include <memory>
@@ -108,5 +102,3 @@ void RegisterContact(CLI::App& app) {
 }
 
 }  // namespace foothold::cli
-
-#endif  // patch_json.h and cloud_io.h

@@ -7,8 +7,6 @@
 #include <cctype>
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
-#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <random>
@@ -17,6 +15,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "foothold/io/cloud_io.h"
 #include "foothold/io/patch_json.h"
 #include "foothold/io/point_cloud.h"
 #include "foothold/patch/sampling.h"
@@ -50,30 +49,6 @@ CLI::App* PatchGroup(CLI::App& app) {
   return group;
 }
 
-// The CLI's own ASCII cloud writer: PCD v0.7 ("DATA ascii"), PLY ("format ascii 1.0") or XYZ (one
-// "x y z" line per point), chosen by the extension; 9 significant digits, so the floats read back
-// exactly. A stopgap so that this command does not depend on the io branch: at merge it is to be
-// replaced by foothold::WriteCloud (include/foothold/io/cloud_io.h).
-void WriteAsciiCloud(const std::filesystem::path& path, const PointCloud& cloud) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw std::runtime_error(path.string() + ": cannot open the cloud file for writing");
-  const std::string ext = LowerExtension(path);
-  const std::size_t n = cloud.size();
-  if (ext == ".pcd") {
-    out << "# .PCD v0.7 - Point Cloud Data file format\n"
-        << "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
-        << "WIDTH " << n << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << n << "\nDATA ascii\n";
-  } else if (ext == ".ply") {
-    out << "ply\nformat ascii 1.0\ncomment foothold patch sample\nelement vertex " << n
-        << "\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
-  }
-  out << std::setprecision(9);
-  for (const Eigen::Vector3f& p : cloud.points)
-    out << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
-  out.flush();
-  if (!out) throw std::runtime_error(path.string() + ": cannot write the cloud file");
-}
-
 void RunPatchSample(const PatchSampleOptions& options) {
   const PatchFile file = ReadPatches(options.patch_path);
   std::vector<Patch> patches;
@@ -81,7 +56,7 @@ void RunPatchSample(const PatchSampleOptions& options) {
   for (const PatchRecord& record : file.patches) patches.push_back(record.patch);
   std::mt19937_64 rng(options.seed);
   const PointCloud cloud = SamplePatchCloud(patches, options.points, options.noise_m, rng);
-  WriteAsciiCloud(options.out_path, cloud);
+  WriteCloud(cloud, options.out_path);
   std::cout << "wrote " << cloud.size() << " points from " << patches.size() << " patch"
             << (patches.size() == 1 ? "" : "es") << " to " << options.out_path << "\n";
 }
@@ -94,13 +69,13 @@ void RegisterPatchSample(CLI::App& app) {
       "sample", "Sample points on the patches of a patch file into a synthetic cloud");
   cmd->add_option("PATCH", options->patch_path, "Patch file (JSON, docs/patch-json.md)")
       ->required();
-  cmd->add_option("--out", options->out_path, "Output cloud: .pcd, .ply or .xyz (ASCII)")
+  cmd->add_option("--out", options->out_path, "Output cloud: .pcd or .ply (binary)")
       ->required()
       ->check(
           [](const std::string& value) -> std::string {
             const std::string ext = LowerExtension(value);
-            if (ext == ".pcd" || ext == ".ply" || ext == ".xyz") return {};
-            return "the output must end in .pcd, .ply or .xyz, not '" + ext + "'";
+            if (ext == ".pcd" || ext == ".ply") return {};
+            return "the output must end in .pcd or .ply, not '" + ext + "'";
           },
           "CLOUD");
   cmd->add_option("--points", options->points, "Points per patch")

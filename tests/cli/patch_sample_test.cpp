@@ -3,12 +3,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "foothold/io/cloud_io.h"
 #include "foothold/io/patch_json.h"
 #include "support/run_command.h"
 #include "support/test_data.h"
@@ -44,35 +44,10 @@ class PatchSampleCli : public ::testing::Test {
   fs::path dir_;
 };
 
-// The points of an ASCII PCD, PLY or XYZ file written by the command; checks the header counts.
-std::vector<Eigen::Vector3d> ReadAsciiCloud(const fs::path& path) {
-  std::ifstream in(path);
-  EXPECT_TRUE(in) << path;
-  std::string line;
-  long declared = -1;
-  const std::string ext = path.extension().string();
-  if (ext == ".pcd") {
-    while (std::getline(in, line) && line != "DATA ascii") {
-      if (line.rfind("POINTS ", 0) == 0) declared = std::stol(line.substr(7));
-    }
-  } else if (ext == ".ply") {
-    std::getline(in, line);
-    EXPECT_EQ(line, "ply");
-    while (std::getline(in, line) && line != "end_header") {
-      if (line.rfind("element vertex ", 0) == 0) declared = std::stol(line.substr(15));
-    }
-  }
+// The points of a cloud file written by the command, read with the library's reader.
+std::vector<Eigen::Vector3d> ReadCloudPoints(const fs::path& path) {
   std::vector<Eigen::Vector3d> points;
-  while (std::getline(in, line)) {
-    std::istringstream s(line);
-    Eigen::Vector3d p;
-    s >> p.x() >> p.y() >> p.z();
-    EXPECT_FALSE(s.fail()) << line;
-    points.push_back(p);
-  }
-  if (declared >= 0) {
-    EXPECT_EQ(static_cast<long>(points.size()), declared) << path;
-  }
+  for (const Eigen::Vector3f& p : ReadCloud(path).points) points.push_back(p.cast<double>());
   return points;
 }
 
@@ -85,13 +60,13 @@ double NormalOffset(const Patch& p, const Eigen::Vector3d& p_W) {
 TEST_F(PatchSampleCli, PointsLieOnThePatchesInEveryFormat) {
   const fs::path patches = Write("two.json", kTwoPatches);
   const PatchFile file = ReadPatches(patches);
-  for (const char* ext : {".pcd", ".ply", ".xyz"}) {
+  for (const char* ext : {".pcd", ".ply"}) {
     const fs::path out = dir_ / (std::string("cloud") + ext);
     const test::CommandResult r =
         Run("patch sample " + Quote(patches) + " --out " + Quote(out) + " --points 400 --seed 5");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.out.find("wrote 800 points from 2 patches"), std::string::npos) << r.out;
-    const std::vector<Eigen::Vector3d> points = ReadAsciiCloud(out);
+    const std::vector<Eigen::Vector3d> points = ReadCloudPoints(out);
     ASSERT_EQ(points.size(), 800u) << ext;
     for (std::size_t i = 0; i < points.size(); ++i) {
       const Patch& p = file.patches[i / 400].patch;  // patch by patch, in file order
@@ -107,18 +82,18 @@ TEST_F(PatchSampleCli, DefaultsToAThousandPointsPerPatch) {
   const fs::path out = dir_ / "cloud.pcd";
   const test::CommandResult r = Run("patch sample " + Quote(patches) + " --out " + Quote(out));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(ReadAsciiCloud(out).size(), 2000u);
+  EXPECT_EQ(ReadCloudPoints(out).size(), 2000u);
 }
 
 TEST_F(PatchSampleCli, NoiseIsAlongTheNormalWithTheGivenSigma) {
   const fs::path patches = Write("plane.json", R"({"surface": "plane", "boundary": "rectangle",
       "k": [0, 0], "d": [0.4, 0.3], "r": [0.2, 0.1, -0.4], "t": [1, 2, 0.5]})");
-  const fs::path out = dir_ / "noisy.xyz";
+  const fs::path out = dir_ / "noisy.ply";
   const test::CommandResult r = Run("patch sample " + Quote(patches) + " --out " + Quote(out) +
                                     " --points 10000 --noise 0.02 --seed 9");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Patch plane = ReadPatches(patches).patches[0].patch;
-  const std::vector<Eigen::Vector3d> points = ReadAsciiCloud(out);
+  const std::vector<Eigen::Vector3d> points = ReadCloudPoints(out);
   ASSERT_EQ(points.size(), 10000u);
   double sum2 = 0.0;
   for (const Eigen::Vector3d& p : points) {
@@ -136,10 +111,10 @@ TEST_F(PatchSampleCli, TheSeedMakesTheCloud) {
     const test::CommandResult r = Run("patch sample " + Quote(patches) + " --out " + Quote(out) +
                                       " --points 50 --seed " + std::to_string(seed));
     EXPECT_EQ(r.exit_code, 0) << r.err;
-    return ReadAsciiCloud(out);
+    return ReadCloudPoints(out);
   };
-  EXPECT_EQ(cloud(3, "a.xyz"), cloud(3, "b.xyz"));
-  EXPECT_NE(cloud(3, "a.xyz"), cloud(4, "c.xyz"));
+  EXPECT_EQ(cloud(3, "a.pcd"), cloud(3, "b.pcd"));
+  EXPECT_NE(cloud(3, "a.pcd"), cloud(4, "c.pcd"));
 }
 
 TEST_F(PatchSampleCli, MalformedJsonExitsWithInputErrorNamingTheFile) {
