@@ -30,4 +30,9 @@ void RegisterPatchSample(CLI::App& app);
 /// (cmd_contact.cpp).
 void RegisterContact(CLI::App& app);
 
+/// `foothold scene --out CLOUD [--truth TRUTH.json] [--seed S] [--width W --height H] [--exact]`:
+/// the built-in rough terrain seen by a simulated Kinect-like depth camera, as an organized cloud
+/// in the world frame (z up, m), and its ground truth as JSON (cmd_scene.cpp).
+void RegisterScene(CLI::App& app);
+
 }  // namespace foothold::cli

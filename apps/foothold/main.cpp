@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   foothold::cli::RegisterInfo(app);
   foothold::cli::RegisterPatchSample(app);
   foothold::cli::RegisterContact(app);
+  foothold::cli::RegisterScene(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
