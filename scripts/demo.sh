@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # foothold's main job on its built-in simulated scene: installs what is missing, builds, renders
-# the rough-terrain scene through a simulated depth camera, describes the cloud, and analyzes the
-# contact of a 20 x 10 cm sole on sample patches. Outputs go to out/demo/.
+# the rough-terrain scene through a simulated depth camera and describes the cloud, then scans a
+# terrain of known patches and analyzes the contact of a 20 x 10 cm sole on each. Outputs go to
+# out/demo/.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/setup.sh"
@@ -9,6 +10,10 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 cli="$root/build/foothold"
 out="$root/out/demo"
 mkdir -p "$out"
+
+echo "== the built-in rough-terrain scene through a simulated 640x480 depth camera"
+"$cli" scene --out "$out/scene.pcd" --truth "$out/scene_truth.json"
+"$cli" info "$out/scene.pcd"
 
 # A small terrain of known patches: a flat rectangle, a saddle, a dome (docs/patch-json.md).
 cat >"$out/terrain.json" <<'JSON'
