@@ -43,6 +43,10 @@ SurfaceChoice SurfaceChoiceFromString(std::string_view name, std::string_view fi
 }
 
 void FitOptions::Validate() const {
+  RequireValue(static_cast<int>(surface) >= 0 && static_cast<int>(surface) <= 4,
+               "FitOptions.surface", static_cast<int>(surface), "must be a SurfaceChoice");
+  RequireValue(static_cast<int>(robust_loss) >= 0 && static_cast<int>(robust_loss) <= 2,
+               "FitOptions.robust_loss", static_cast<int>(robust_loss), "must be a RobustLoss");
   RequireFiniteAtLeast(curvature_tolerance, 0.0, "FitOptions.curvature_tolerance");
   RequireFiniteAtLeast(curvature_significance, 0.0, "FitOptions.curvature_significance");
   RequireValue(std::isfinite(non_paraboloid_factor) && non_paraboloid_factor > 0.0 &&

@@ -11,171 +11,34 @@
 #include "foothold/geometry/so3.h"
 #include "height_field.h"
 #include "point_preparation.h"
+#include "surface_canonical.h"
+#include "surface_models.h"
 
 namespace foothold {
 namespace {
 
+using internal::CircularSetup;
+using internal::CylinderSetup;
+using internal::CylindricSetup;
+using internal::Decide;
+using internal::Decisions;
+using internal::Finalize;
+using internal::FinalSurface;
+using internal::Full;
 using internal::HeightField;
+using internal::IsValidSurface;
+using internal::Model;
+using internal::NumParameters;
+using internal::ParaboloidSetup;
+using internal::PlaneSetup;
 using internal::PreparedPoints;
+using internal::RefitSetup;
+using internal::Setup;
+using internal::SmallCurvatureAlongX;
+using internal::SphereSetup;
+using internal::Tangent;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// The models the fit solves, each an affine parametrization b = b0 + G a of quadric_model.h in
-// the plane frame P (its origin the centroid, z the plane normal).
-enum class Model {
-  kParaboloid,           // (kx, ky, r, c) or, constrained, (kx, ky, r, t): c = t z
-  kCylindricParaboloid,  // (ky, r, c across the axis) or (ky, r, t); kx = 0
-  kCircularParaboloid,   // (k, rx, ry, c) or (k, rx, ry, t); kx = ky = k, no spin
-  kPlane,                // (rx, ry, t)
-  kSphere,               // (k, c) with K = (k, k, k) and r = 0: the model normal is P's z
-  kCylinder,             // (k, r, t) with K = (0, k, k)
-};
-
-struct Setup {
-  Model model = Model::kPlane;
-  QuadricVector b0 = QuadricVector::Zero();
-  QuadricMap G;
-  LmVector a0;
-};
-
-// Rotation by pi/2 about z: post-multiplying a frame by it makes the old y axis the new x axis.
-Eigen::Matrix3d QuarterTurn() {
-  Eigen::Matrix3d W;
-  W << 0, -1, 0, 1, 0, 0, 0, 0, 1;
-  return W;
-}
-
-// The rotation vector (z component 0) of the minimal rotation taking z onto the unit vector n.
-Eigen::Vector3d MinimalRotationVector(const Eigen::Vector3d& n) {
-  const Eigen::Vector3d axis(-n.y(), n.x(), 0.0);  // z x n
-  const double s = axis.norm();
-  const double angle = std::atan2(s, n.z());
-  if (s < 1e-300) return n.z() > 0.0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(M_PI, 0, 0);
-  return axis * (angle / s);
-}
-
-int NumParameters(Model model, bool constrain_apex) {
-  switch (model) {
-    case Model::kParaboloid:
-      return constrain_apex ? 6 : 8;
-    case Model::kCylindricParaboloid:
-      return constrain_apex ? 5 : 6;
-    case Model::kCircularParaboloid:
-      return constrain_apex ? 4 : 6;
-    case Model::kPlane:
-      return 3;
-    case Model::kSphere:
-      return 4;
-    case Model::kCylinder:
-      return 5;
-  }
-  return 0;
-}
-
-Setup MakeSetup(Model model, bool constrain_apex) {
-  Setup s;
-  s.model = model;
-  const int p = NumParameters(model, constrain_apex);
-  s.G = QuadricMap::Zero(9, p);
-  s.a0 = LmVector::Zero(p);
-  return s;
-}
-
-// Maps parameters [first, first + 3) to the rotation vector.
-void MapRotation(Setup* s, int first) {
-  for (int i = 0; i < 3; ++i) s->G(3 + i, first + i) = 1.0;
-}
-
-Setup ParaboloidSetup(bool constrain_apex, const Eigen::Vector2d& k, const Eigen::Vector3d& r,
-                      const Eigen::Vector3d& c) {
-  Setup s = MakeSetup(Model::kParaboloid, constrain_apex);
-  s.G(0, 0) = 1.0;
-  s.G(1, 1) = 1.0;
-  MapRotation(&s, 2);
-  s.a0.head<2>() = k;
-  s.a0.segment<3>(2) = r;
-  if (constrain_apex) {
-    s.G(8, 5) = 1.0;
-    s.a0(5) = c.z();
-  } else {
-    for (int i = 0; i < 3; ++i) s.G(6 + i, 5 + i) = 1.0;
-    s.a0.tail<3>() = c;
-  }
-  return s;
-}
-
-// The zero curvature along local x: K = (0, ky, 0).
-Setup CylindricSetup(bool constrain_apex, double ky, const Eigen::Vector3d& r,
-                     const Eigen::Vector3d& c) {
-  Setup s = MakeSetup(Model::kCylindricParaboloid, constrain_apex);
-  s.G(1, 0) = 1.0;
-  MapRotation(&s, 1);
-  s.a0(0) = ky;
-  s.a0.segment<3>(1) = r;
-  if (constrain_apex) {
-    s.G(8, 4) = 1.0;
-    s.a0(4) = c.z();
-  } else {
-    // Translation along the axis is a gauge: the apex moves only across the starting axis.
-    const Eigen::Matrix3d R = Exp(r);
-    s.b0.tail<3>() = c;
-    s.G.block<3, 1>(6, 4) = R.col(1);
-    s.G.block<3, 1>(6, 5) = R.col(2);
-  }
-  return s;
-}
-
-Setup CircularSetup(bool constrain_apex, double k, const Eigen::Vector3d& normal,
-                    const Eigen::Vector3d& c) {
-  Setup s = MakeSetup(Model::kCircularParaboloid, constrain_apex);
-  s.G(0, 0) = 1.0;
-  s.G(1, 0) = 1.0;
-  s.G(3, 1) = 1.0;
-  s.G(4, 2) = 1.0;
-  const Eigen::Vector3d r = MinimalRotationVector(normal);
-  s.a0(0) = k;
-  s.a0(1) = r.x();
-  s.a0(2) = r.y();
-  if (constrain_apex) {
-    s.G(8, 3) = 1.0;
-    s.a0(3) = c.z();
-  } else {
-    for (int i = 0; i < 3; ++i) s.G(6 + i, 3 + i) = 1.0;
-    s.a0.tail<3>() = c;
-  }
-  return s;
-}
-
-// Starts at the linear least-squares plane (a = 0), the plain optimum.
-Setup PlaneSetup() {
-  Setup s = MakeSetup(Model::kPlane, true);
-  s.G(3, 0) = 1.0;
-  s.G(4, 1) = 1.0;
-  s.G(8, 2) = 1.0;
-  return s;
-}
-
-Setup SphereSetup(double k, const Eigen::Vector3d& c) {
-  Setup s = MakeSetup(Model::kSphere, true);
-  s.G(0, 0) = s.G(1, 0) = s.G(2, 0) = 1.0;
-  for (int i = 0; i < 3; ++i) s.G(6 + i, 1 + i) = 1.0;
-  s.a0(0) = k;
-  s.a0.tail<3>() = c;
-  return s;
-}
-
-Setup CylinderSetup(double k, const Eigen::Vector3d& r, double t) {
-  Setup s = MakeSetup(Model::kCylinder, true);
-  s.G(1, 0) = s.G(2, 0) = 1.0;
-  MapRotation(&s, 1);
-  s.G(8, 4) = 1.0;
-  s.a0(0) = k;
-  s.a0.segment<3>(1) = r;
-  s.a0(4) = t;
-  return s;
-}
-
-QuadricVector Full(const Setup& s, const LmVector& a) { return s.b0 + s.G * a; }
 
 // ---- Solving ----
 
@@ -291,171 +154,7 @@ Model Classify(const Eigen::Vector2d& k, const CurvatureSigma& sigma, const FitO
   return Model::kParaboloid;
 }
 
-// The frame of the general paraboloid b with local x along its curvature of smaller magnitude.
-void SmallCurvatureAlongX(const QuadricVector& b, Eigen::Vector2d* k, Eigen::Matrix3d* R) {
-  *k = b.head<2>();
-  *R = Exp(b.segment<3>(3));
-  if (std::abs(k->x()) > std::abs(k->y())) {
-    *R = *R * QuarterTurn();
-    std::swap(k->x(), k->y());
-  }
-}
-
-Setup RefitSetup(Model model, const QuadricVector& b, bool constrain_apex) {
-  Eigen::Vector2d k;
-  Eigen::Matrix3d R;
-  SmallCurvatureAlongX(b, &k, &R);
-  const Eigen::Vector3d c = b.tail<3>();
-  switch (model) {
-    case Model::kCylindricParaboloid:
-      return CylindricSetup(constrain_apex, k.y(), Log(R), c);
-    case Model::kCircularParaboloid:
-      return CircularSetup(constrain_apex, 0.5 * (k.x() + k.y()), R.col(2), c);
-    default:
-      return PlaneSetup();
-  }
-}
-
-// ---- The returned surface ----
-
-struct Decisions {
-  bool flip = false;       // rotate by pi about local x and negate k (a symmetry of f = 0)
-  bool swap = false;       // post-multiply by QuarterTurn() and swap kx, ky
-  bool half_turn = false;  // post-multiply by Rz(pi)
-};
-
-struct FinalSurface {
-  SurfaceType surface = SurfaceType::kPlane;
-  Eigen::Vector2d k = Eigen::Vector2d::Zero();
-  Eigen::Matrix3d R_WL = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d c_W = Eigen::Vector3d::Zero();
-};
-
-Eigen::Matrix3d MinimalRotation(const Eigen::Vector3d& n) {
-  return Exp(MinimalRotationVector(n.normalized()));
-}
-
-bool HasSpin(Model m) {
-  return m == Model::kParaboloid || m == Model::kCylindricParaboloid || m == Model::kCylinder;
-}
-
-// The frame before the canonical decisions: in the world, with the sphere re-anchored.
-void RawFrame(Model model, const QuadricVector& b, const PreparedPoints& prep, Eigen::Vector3d* K,
-              Eigen::Matrix3d* R_WL, Eigen::Vector3d* c_W) {
-  *K = b.head<3>();
-  Eigen::Matrix3d R_PL = Exp(b.segment<3>(3));
-  Eigen::Vector3d c_P = b.tail<3>();
-  if (model == Model::kSphere) {
-    // The sphere point nearest the centroid (P's origin) and the direction from the centre
-    // o = c + z/k through it, in a form without cancellation as k -> 0:
-    // u = (k c + z)/|k c + z|, apex = u (k |c|^2 + 2 c_z) / (|k c + z| + 1).
-    const double k = b(0);
-    const Eigen::Vector3d v = k * c_P + Eigen::Vector3d::UnitZ();
-    const double nv = v.norm();
-    if (nv > 1e-12) {
-      const Eigen::Vector3d u = v / nv;
-      c_P = u * ((k * c_P.squaredNorm() + 2.0 * c_P.z()) / (nv + 1.0));
-      R_PL = MinimalRotation(u);
-    }
-  }
-  *R_WL = prep.R_WP * R_PL;
-  *c_W = prep.m_W + prep.R_WP * c_P;
-}
-
-FinalSurface Finalize(Model model, const QuadricVector& b, const Decisions& d,
-                      const PreparedPoints& prep) {
-  Eigen::Vector3d K;
-  FinalSurface out;
-  RawFrame(model, b, prep, &K, &out.R_WL, &out.c_W);
-  if (d.flip) {
-    out.R_WL = out.R_WL * Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
-    K = -K;
-  }
-  if (d.swap) {
-    out.R_WL = out.R_WL * QuarterTurn();
-    std::swap(K(0), K(1));
-  }
-  if (HasSpin(model)) {
-    if (d.half_turn) out.R_WL = out.R_WL * Eigen::Vector3d(-1.0, -1.0, 1.0).asDiagonal();
-  } else {
-    out.R_WL = MinimalRotation(out.R_WL.col(2));
-  }
-  switch (model) {
-    case Model::kParaboloid:
-      out.surface =
-          K(0) * K(1) < 0.0 ? SurfaceType::kHyperbolicParaboloid : SurfaceType::kEllipticParaboloid;
-      out.k = K.head<2>();
-      break;
-    case Model::kCylindricParaboloid:
-      out.surface = SurfaceType::kCylindricParaboloid;
-      out.k = Eigen::Vector2d(0.0, K(1));
-      break;
-    case Model::kCircularParaboloid:
-      out.surface = SurfaceType::kCircularParaboloid;
-      out.k = Eigen::Vector2d(K(0), K(0));
-      break;
-    case Model::kPlane:
-      out.surface = SurfaceType::kPlane;
-      out.k = Eigen::Vector2d::Zero();
-      break;
-    case Model::kSphere:
-      out.surface = SurfaceType::kSphere;
-      out.k = Eigen::Vector2d(K(0), K(0));
-      break;
-    case Model::kCylinder:
-      out.surface = SurfaceType::kCylinder;
-      out.k = Eigen::Vector2d(0.0, K(1));
-      break;
-  }
-  return out;
-}
-
-double RotationAngle(const Eigen::Matrix3d& R) { return Log(R).norm(); }
-
-Decisions Decide(Model model, const QuadricVector& b, const PreparedPoints& prep,
-                 const FitOptions& o) {
-  Decisions d;
-  Eigen::Vector3d K;
-  Eigen::Matrix3d R;
-  Eigen::Vector3d c;
-  RawFrame(model, b, prep, &K, &R, &c);
-  d.flip = R.col(2).dot(o.viewpoint_W - c) < 0.0;
-  if (d.flip) R = R * Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
-  d.swap = model == Model::kParaboloid && std::abs(K(0)) > std::abs(K(1));
-  if (d.swap) R = R * QuarterTurn();
-  if (HasSpin(model)) {
-    d.half_turn =
-        RotationAngle(R * Eigen::Vector3d(-1.0, -1.0, 1.0).asDiagonal()) < RotationAngle(R);
-  }
-  return d;
-}
-
-// Whether the surface is one Patch accepts (a curvature that the constraints drove to zero is
-// not).
-bool IsValidSurface(const FinalSurface& s) {
-  if (!s.k.allFinite() || !s.R_WL.allFinite() || !s.c_W.allFinite()) return false;
-  switch (s.surface) {
-    case SurfaceType::kPlane:
-      return true;
-    case SurfaceType::kEllipticParaboloid:
-      return s.k.x() * s.k.y() > 0.0 && s.k.x() != s.k.y();
-    case SurfaceType::kHyperbolicParaboloid:
-      return s.k.x() * s.k.y() < 0.0;
-    default:
-      return s.k.y() != 0.0;
-  }
-}
-
-// ---- Covariance ----
-
-// (dk, dtheta, dc_L) of `s` relative to `nominal`.
-Eigen::Matrix<double, 8, 1> Tangent(const FinalSurface& s, const FinalSurface& nominal) {
-  Eigen::Matrix<double, 8, 1> t;
-  t.head<2>() = s.k - nominal.k;
-  t.segment<3>(2) = Log(nominal.R_WL.transpose() * s.R_WL);
-  t.tail<3>() = nominal.R_WL.transpose() * (s.c_W - nominal.c_W);
-  return t;
-}
+// ---- Covariance of the returned surface ----
 
 bool Covariance(const Solution& sol, const QuadricStatistics& stats, const Decisions& d,
                 const FinalSurface& nominal, const PreparedPoints& prep, RobustLoss loss,

@@ -316,6 +316,12 @@ TEST(FitOptions, EveryInvalidOptionThrowsNamingItself) {
     EXPECT_THROW(FitSurface({}, o), std::invalid_argument);
   };
   FitOptions o;
+  o.surface = static_cast<SurfaceChoice>(9);
+  expect_throw(o, "surface");
+  o = {};
+  o.robust_loss = static_cast<RobustLoss>(-1);
+  expect_throw(o, "robust_loss");
+  o = {};
   o.curvature_tolerance = -0.1;
   expect_throw(o, "curvature_tolerance");
   o = {};
