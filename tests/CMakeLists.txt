@@ -1,5 +1,13 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# PCL's io links VTK, whose VTK::mpi target needs MPI::MPI_C; without it the generate step fails
+# as soon as a *_pcl_test links PCL. Finding MPI's C component needs the C language; where MPI is
+# not installed an empty stand-in target lets the tests link.
+enable_language(C)
+find_package(MPI QUIET COMPONENTS C)
+if(NOT TARGET MPI::MPI_C)
+  add_library(MPI::MPI_C INTERFACE IMPORTED)
+endif()
 find_package(PCL 1.10 QUIET COMPONENTS common io)
 
 set(FOOTHOLD_REAL_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data/real" CACHE PATH
@@ -21,8 +29,9 @@ foreach(source ${TEST_SOURCES})
   file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${source})
   string(REGEX REPLACE "\\.cpp$" "" name ${rel})
   string(REPLACE "/" "_" name ${name})
-  if(name MATCHES "_pcl_test$" AND NOT PCL_FOUND)
-    message(STATUS "PCL not found: skipping ${name}")
+  if(name MATCHES "_pcl_test$" AND (NOT PCL_FOUND OR FOOTHOLD_SANITIZE))
+    # PCL is only a peer to compare against; its comparisons run in the plain build.
+    message(STATUS "PCL not found or sanitized build: skipping ${name}")
     continue()
   endif()
   add_executable(${name} ${source})
@@ -31,6 +40,9 @@ foreach(source ${TEST_SOURCES})
   if(name MATCHES "_pcl_test$")
     target_include_directories(${name} SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
     target_link_libraries(${name} PRIVATE ${PCL_LIBRARIES})
+  endif()
+  if(name MATCHES "^view_")
+    target_link_libraries(${name} PRIVATE PNG::PNG)  # the view tests decode PNGs
   endif()
   if(name MATCHES "^cli_")
     add_dependencies(${name} foothold_cli)

@@ -15,9 +15,24 @@ enum ExitCode : int {
   kInputError = 3,  ///< A file could not be read, or a value in it is invalid.
 };
 
+/// `foothold info CLOUD [--depth-scale S] [--intrinsics fx,fy,cx,cy] [--json]`: prints the
+/// number of points and valid points, the organization, the bounds of the valid points (m), the
+/// fields and the viewpoint of a .pcd, .ply or 16-bit depth .png.
+void RegisterInfo(CLI::App& app);
+
 /// `foothold patch sample PATCH.json --out CLOUD [--points N] [--noise SIGMA] [--seed S]`:
 /// a synthetic cloud of N points (default 1000) per patch, with Gaussian noise of SIGMA m along
-/// the normal, written as ASCII PCD, PLY or XYZ (cmd_patch_sample.cpp).
+/// the normal, written as binary PCD or PLY (cmd_patch_sample.cpp).
 void RegisterPatchSample(CLI::App& app);
+
+/// `foothold contact --patch FILE --foot rect:LxW|sphere:R [--yaw RAD] [--heading X,Y,Z]
+/// [--offset X,Y] [--cloud CLOUD]`: the contact analysis of every patch in FILE, as JSON on stdout
+/// (cmd_contact.cpp).
+void RegisterContact(CLI::App& app);
+
+/// `foothold scene --out CLOUD [--truth TRUTH.json] [--seed S] [--width W --height H] [--exact]`:
+/// the built-in rough terrain seen by a simulated Kinect-like depth camera, as an organized cloud
+/// in the world frame (z up, m), and its ground truth as JSON (cmd_scene.cpp).
+void RegisterScene(CLI::App& app);
 
 }  // namespace foothold::cli
