@@ -1,4 +1,4 @@
-// Surface fitting speed: FitSurface per surface choice at 50, 500 and 5000 points, and the
+// Fitting speed at 50, 500 and 5000 points: FitSurface per surface choice, FitPatch, and the
 // paraboloid's least-squares problem solved by foothold's Levenberg-Marquardt (moment and
 // per-point evaluation) and, when Ceres is found, by Ceres with the same residuals, Jacobian,
 // start and tolerances.
@@ -13,6 +13,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
+#include "foothold/fitting/patch_fit.h"
 #include "foothold/fitting/quadric_model.h"
 #include "foothold/fitting/surface_fit.h"
 #include "foothold/geometry/so3.h"
@@ -59,6 +60,26 @@ BENCHMARK(BM_FitSurface)
                     static_cast<int>(SurfaceChoice::kAuto), static_cast<int>(SurfaceChoice::kPlane),
                     static_cast<int>(SurfaceChoice::kSphere),
                     static_cast<int>(SurfaceChoice::kCylinder)},
+                   {50, 500, 5000}})
+    ->Unit(benchmark::kMicrosecond);
+
+// The whole patch: surface, boundary, exact residual and coverage (the default validation).
+void BM_FitPatch(benchmark::State& state) {
+  const std::vector<Eigen::Vector3d> points = Neighborhood(static_cast<int>(state.range(1)));
+  FitOptions options;
+  options.surface = static_cast<SurfaceChoice>(state.range(0));
+  options.min_points = 1;
+  PatchRejection rejection = PatchRejection::kNone;
+  for (auto _ : state) {
+    const PatchFit fit = FitPatch(points, options);
+    benchmark::DoNotOptimize(fit.coverage);
+    rejection = fit.rejection;
+  }
+  state.SetLabel(std::string(ToString(options.surface)) + " " + std::string(ToString(rejection)));
+}
+BENCHMARK(BM_FitPatch)
+    ->ArgsProduct({{static_cast<int>(SurfaceChoice::kParaboloid),
+                    static_cast<int>(SurfaceChoice::kAuto)},
                    {50, 500, 5000}})
     ->Unit(benchmark::kMicrosecond);
 

@@ -68,6 +68,27 @@ void FitOptions::Validate() const {
   RequireFiniteAtLeast(function_tolerance, 0.0, "FitOptions.function_tolerance");
   RequireFiniteAtLeast(parameter_tolerance, 0.0, "FitOptions.parameter_tolerance");
   RequireFiniteAtLeast(gradient_tolerance, 0.0, "FitOptions.gradient_tolerance");
+  RequireValue(static_cast<int>(plane_boundary) >= 0 && static_cast<int>(plane_boundary) <= 3,
+               "FitOptions.plane_boundary", static_cast<int>(plane_boundary),
+               "must be a BoundaryType");
+  RequireValue(boundary_coverage_probability > 0.0 && boundary_coverage_probability <= 1.0,
+               "FitOptions.boundary_coverage_probability", boundary_coverage_probability,
+               "must be in (0, 1]");
+  RequireValue(min_points >= 1, "FitOptions.min_points", min_points, "must be >= 1");
+  RequireValue(
+      !std::isnan(min_curvature) && !std::isnan(max_curvature) && min_curvature <= max_curvature,
+      "FitOptions.min_curvature", min_curvature, "must not be NaN and must be <= max_curvature");
+  RequireValue(max_curvature_extent > 0.0, "FitOptions.max_curvature_extent", max_curvature_extent,
+               "must be > 0 (infinity: off)");
+  RequireValue(std::isfinite(max_residual_m) && max_residual_m > 0.0, "FitOptions.max_residual_m",
+               max_residual_m, "must be finite and > 0 (m)");
+  RequireValue(min_coverage >= 0.0 && min_coverage <= 1.0, "FitOptions.min_coverage", min_coverage,
+               "must be in [0, 1]");
+  RequireFiniteAtLeast(coverage.cell_size_m, 0.0, "FitOptions.coverage.cell_size_m");
+  RequireValue(coverage.target_cells >= 1, "FitOptions.coverage.target_cells",
+               coverage.target_cells, "must be >= 1");
+  RequireFiniteAtLeast(coverage.inside_threshold, 0.0, "FitOptions.coverage.inside_threshold");
+  RequireFiniteAtLeast(coverage.outside_threshold, 0.0, "FitOptions.coverage.outside_threshold");
 }
 
 }  // namespace foothold

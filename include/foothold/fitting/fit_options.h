@@ -3,11 +3,15 @@
 // an option out of range; the fits call it first.
 #pragma once
 
+#include <limits>
 #include <string_view>
 
 #include <Eigen/Core>
 
+#include "foothold/fitting/boundary_fit.h"
+#include "foothold/fitting/coverage.h"
 #include "foothold/fitting/robust_loss.h"
+#include "foothold/patch/boundary.h"
 
 namespace foothold {
 
@@ -122,6 +126,35 @@ struct FitOptions {
   /// A solve stops when every gradient entry |dF/da_i| <= gradient_tolerance (F in m^2, a in
   /// 1/m, rad and m). >= 0.
   double gradient_tolerance = 1e-10;
+
+  // ---- The patch (FitPatch, patch_fit.h) ----
+
+  /// The boundary of a plane patch (the other surfaces' boundaries are fixed: patch.h). A circle,
+  /// as on the paper's planar footholds (Sec. V).
+  BoundaryType plane_boundary = BoundaryType::kCircle;
+  /// The boundary fit's coverage probability (boundary_fit.h), in (0, 1].
+  double boundary_coverage_probability = kDefaultCoverageProbability;
+
+  // Validation, each test separate, in this order (the first that fails rejects the patch):
+  /// 1. points: n >= min_points (after cleaning and subsampling), >= 1. The original's 10.
+  int min_points = 10;
+  /// 2. curvature bounds: min_curvature <= kx, ky <= max_curvature (1/m; the signed principal
+  ///    curvatures, negative convex). Off by default; the original's map code used
+  ///    [-12.06, 17.46] (human-trail statistics).
+  double min_curvature = -std::numeric_limits<double>::infinity();
+  double max_curvature = std::numeric_limits<double>::infinity();
+  /// 3. curvature extent: max(|kx|, |ky|) r <= max_curvature_extent, r the boundary's
+  ///    circumscribed radius (m): the slope at the rim of a paraboloid. MATLAB's
+  ///    |k| <= 1.5 / r_neighborhood with the neighborhood radius replaced by the patch's own
+  ///    size. > 0 (inf: off).
+  double max_curvature_extent = 1.5;
+  /// 4. residual: the RMS exact point-to-surface distance (patch/distance.h) <= max_residual_m
+  ///    (m), > 0. The original's map code's 0.01.
+  double max_residual_m = 0.01;
+  /// 5. coverage: Coverage(patch, points, coverage) >= min_coverage, in [0, 1]. The original's
+  ///    0.75 with 50 cells.
+  double min_coverage = 0.75;
+  CoverageOptions coverage;
 
   /// @throws std::invalid_argument naming the option, its value and the rule it breaks.
   void Validate() const;
