@@ -4,6 +4,17 @@
 // start and tolerances.
 //
 //   ./build/benchmarks/fit_benchmark [--benchmark_filter=...]
+//
+// Measured (Release, one core of a shared 2.1 GHz 2-core VM, medians of 5; microseconds):
+//                                      50 pts   500 pts   5000 pts
+//   FitSurface paraboloid               12.9      31.3      218
+//   FitSurface auto (+sphere, cylinder) 21.8      47.6      291
+//   FitSurface plane                     6.5      23.0      189
+//   FitPatch paraboloid                 21.6      85.2     1238   (exact residual + coverage)
+//   paraboloid solve, foothold moments   5.9      15.6      110
+//   paraboloid solve, foothold per point 8.3      52.1      381
+//   paraboloid solve, Ceres dense normal 16.7      74.8      497   (DENSE_QR: 20.0, 95.2, 1919)
+// The same problem, start, tolerances and final cost; Ceres / foothold (moments) = 2.8, 4.8, 4.5.
 #include <cmath>
 #include <random>
 #include <span>
