@@ -20,6 +20,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nanoflann REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PNG REQUIRED)
+find_package(Threads REQUIRED)
 
 # The HTML viewer inlines three.js: the npm package three@0.147.0 (the last release that ships the
 # classic build/three.min.js together with examples/js/controls/OrbitControls.js).
@@ -50,7 +51,7 @@ target_include_directories(foothold
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(foothold PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-                               PRIVATE nanoflann::nanoflann PNG::PNG)
+                               PRIVATE nanoflann::nanoflann PNG::PNG Threads::Threads)
 target_compile_definitions(foothold PRIVATE FOOTHOLD_VERSION="${PROJECT_VERSION}")
 
 if(FOOTHOLD_BUILD_CLI)

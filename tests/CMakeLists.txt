@@ -37,6 +37,8 @@ foreach(source ${TEST_SOURCES})
   add_executable(${name} ${source})
   foothold_set_target_options(${name})
   target_link_libraries(${name} PRIVATE foothold_test_support)
+  # Tests may also test the library's internal headers (src/<area>/*.h).
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
   if(name MATCHES "_pcl_test$")
     target_include_directories(${name} SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
     target_link_libraries(${name} PRIVATE ${PCL_LIBRARIES})

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cloud_input.h"
 #include "commands.h"
 #include "foothold/common/error.h"
 #include "foothold/io/cloud_io.h"
@@ -17,9 +18,7 @@ namespace foothold::cli {
 namespace {
 
 struct InfoArgs {
-  std::string cloud;
-  double depth_scale = 1000;
-  std::vector<double> intrinsics;  ///< fx, fy, cx, cy
+  CloudInput cloud;
   bool json = false;
 };
 
@@ -38,7 +37,7 @@ nlohmann::ordered_json Array(const Eigen::Vector3f& v) {
 nlohmann::ordered_json ToJson(const InfoArgs& args, CloudFormat format, const PointCloud& cloud,
                               std::size_t valid, const Eigen::AlignedBox3f& box) {
   nlohmann::ordered_json j;
-  j["file"] = args.cloud;
+  j["file"] = args.cloud.path;
   j["format"] = std::string(ToString(format));
   j["points"] = cloud.size();
   j["valid_points"] = valid;
@@ -71,7 +70,7 @@ void PrintText(const InfoArgs& args, CloudFormat format, const PointCloud& cloud
                const Eigen::AlignedBox3f& box) {
   std::ostream& out = std::cout;
   out.precision(6);
-  out << "file:         " << args.cloud << "\n";
+  out << "file:         " << args.cloud.path << "\n";
   out << "format:       " << ToString(format) << "\n";
   out << "points:       " << cloud.size() << "\n";
   out << "valid points: " << valid << "\n";
@@ -106,18 +105,8 @@ void PrintText(const InfoArgs& args, CloudFormat format, const PointCloud& cloud
 }
 
 void RunInfo(const InfoArgs& args) {
-  const CloudFormat format = CloudFormatFromPath(args.cloud);
-  CloudReadOptions options;
-  options.depth_units_per_meter = args.depth_scale;
-  if (format == CloudFormat::kDepthPng && args.intrinsics.empty()) {
-    ThrowInvalid("--intrinsics", "none",
-                 "a depth image (" + args.cloud + ") needs fx,fy,cx,cy in pixels");
-  }
-  if (!args.intrinsics.empty()) {
-    options.intrinsics = PinholeIntrinsics{args.intrinsics[0], args.intrinsics[1],
-                                           args.intrinsics[2], args.intrinsics[3]};
-  }
-  const PointCloud cloud = ReadCloud(args.cloud, options);
+  const CloudFormat format = CloudFormatFromPath(args.cloud.path);
+  const PointCloud cloud = ReadCloudInput(args.cloud);
   const std::size_t valid = CountValidPoints(cloud);
   const Eigen::AlignedBox3f box = ValidBounds(cloud);
   if (args.json) {
@@ -133,15 +122,7 @@ void RegisterInfo(CLI::App& app) {
   auto args = std::make_shared<InfoArgs>();
   CLI::App* info = app.add_subcommand(
       "info", "Print what a cloud holds: points, valid points, grid, bounds, fields, viewpoint");
-  info->add_option("cloud", args->cloud, "Cloud file: .pcd, .ply, or .png (16-bit depth image)")
-      ->required();
-  info->add_option("--depth-scale", args->depth_scale,
-                   "Depth units per meter of a .png (5000 for TUM RGB-D, 1000 for most sensors)")
-      ->default_val(1000);
-  info->add_option("--intrinsics", args->intrinsics,
-                   "Pinhole intrinsics of a .png, in pixels: fx,fy,cx,cy")
-      ->delimiter(',')
-      ->expected(4);
+  AddCloudInput(info, &args->cloud);
   info->add_flag("--json", args->json, "Print JSON instead of text");
   info->callback([args] { RunInfo(*args); });
 }

@@ -25,6 +25,12 @@ void RegisterInfo(CLI::App& app);
 /// the normal, written as binary PCD or PLY (cmd_patch_sample.cpp).
 void RegisterPatchSample(CLI::App& app);
 
+/// `foothold fit CLOUD [--seed X,Y,Z]... [--seeds N] [--radius R | --foot SPEC] [--whole]
+/// [--surface S] [--boundary B] [--viewpoint X,Y,Z] [--out FILE]`: a patch fitted and validated
+/// at each seed, as JSON {"cloud", "radius", "viewpoint", "patches": [...], "failed": [...]}
+/// (io/fit_json.h; cmd_fit.cpp).
+void RegisterFit(CLI::App& app);
+
 /// `foothold contact --patch FILE --foot rect:LxW|sphere:R [--yaw RAD] [--heading X,Y,Z]
 /// [--offset X,Y] [--cloud CLOUD]`: the contact analysis of every patch in FILE, as JSON on stdout
 /// (cmd_contact.cpp).

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string(foothold::Version()));
   foothold::cli::RegisterInfo(app);
   foothold::cli::RegisterPatchSample(app);
+  foothold::cli::RegisterFit(app);
   foothold::cli::RegisterContact(app);
   foothold::cli::RegisterScene(app);
   try {

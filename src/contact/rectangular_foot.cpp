@@ -77,6 +77,8 @@ bool RectangularFoot::InFootprint(const Eigen::Vector2d& p_S) const {
 
 double RectangularFoot::SoleHeight(const Eigen::Vector2d& /*p_S*/) const { return 0.0; }
 
+double RectangularFoot::FootprintRadius() const { return 0.5 * std::hypot(length_m_, width_m_); }
+
 std::vector<Eigen::Vector2d> RectangularFoot::FootprintOutline(int /*samples*/) const {
   return Corners_S();
 }

@@ -57,6 +57,8 @@ double SphericalFoot::SoleHeight(const Eigen::Vector2d& p_S) const {
   return r2 / (radius_m_ + std::sqrt(radius_m_ * radius_m_ - r2));
 }
 
+double SphericalFoot::FootprintRadius() const { return radius_m_; }
+
 std::vector<Eigen::Vector2d> SphericalFoot::FootprintOutline(int samples) const {
   RequireValue(samples >= 3, "samples", samples, "must be >= 3");
   std::vector<Eigen::Vector2d> out;

@@ -71,7 +71,13 @@ double NeighborhoodRadiusForFoot(double foot_length_m, double foot_width_m) {
                "must be finite and > 0 (m)");
   RequireValue(std::isfinite(foot_width_m) && foot_width_m > 0.0, "foot_width_m", foot_width_m,
                "must be finite and > 0 (m)");
-  return 1.1 * 0.5 * std::hypot(foot_length_m, foot_width_m);
+  return NeighborhoodRadiusForFootprint(0.5 * std::hypot(foot_length_m, foot_width_m));
+}
+
+double NeighborhoodRadiusForFootprint(double footprint_radius_m) {
+  RequireValue(std::isfinite(footprint_radius_m) && footprint_radius_m > 0.0, "footprint_radius_m",
+               footprint_radius_m, "must be finite and > 0 (m)");
+  return 1.1 * footprint_radius_m;
 }
 
 std::vector<SnappedPoint> SnapToCloud(const PointCloud& cloud,

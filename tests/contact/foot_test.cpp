@@ -1,4 +1,5 @@
 // Feet: the text form, validation, footprints and the yaw rules.
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -104,6 +105,29 @@ TEST(Foot, FootprintsAndSoles) {
 
   EXPECT_EQ(rect.Clone()->Description(), rect.Description());
   EXPECT_EQ(ball.Clone()->Description(), ball.Description());
+}
+
+// The footprint radius is the farthest footprint point from the centre, by brute force over a
+// grid of footprint points (InFootprint) and over the outline.
+TEST(Foot, FootprintRadiusIsTheFarthestFootprintPoint) {
+  const RectangularFoot rect(0.2, 0.1);
+  const SphericalFoot ball(0.05);
+  for (const Foot* foot : {static_cast<const Foot*>(&rect), static_cast<const Foot*>(&ball)}) {
+    double farthest = 0.0;
+    const int n = 400;
+    for (int i = 0; i <= n; ++i) {
+      for (int j = 0; j <= n; ++j) {
+        const Eigen::Vector2d p(-0.1 + 0.2 * i / n, -0.1 + 0.2 * j / n);
+        if (foot->InFootprint(p)) farthest = std::max(farthest, p.norm());
+      }
+    }
+    for (const Eigen::Vector2d& p : foot->FootprintOutline(256)) {
+      farthest = std::max(farthest, p.norm());
+    }
+    EXPECT_NEAR(foot->FootprintRadius(), farthest, 1e-15) << foot->Description();
+  }
+  EXPECT_NEAR(rect.FootprintRadius(), std::sqrt(0.1 * 0.1 + 0.05 * 0.05), 1e-16);
+  EXPECT_EQ(ball.FootprintRadius(), 0.05);
 }
 
 TEST(Foot, StabilityRules) {

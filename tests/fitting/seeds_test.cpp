@@ -34,6 +34,14 @@ double MinDistance(const PointCloud& cloud, const Eigen::Vector3d& p) {
   return best;
 }
 
+TEST(NeighborhoodRadiusForFootprint, TenPercentOverTheFootprintRadius) {
+  EXPECT_EQ(NeighborhoodRadiusForFootprint(0.05), 1.1 * 0.05);
+  EXPECT_EQ(NeighborhoodRadiusForFoot(0.3, 0.4), NeighborhoodRadiusForFootprint(0.25));
+  for (const double bad : {0.0, -0.1, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    EXPECT_THROW(NeighborhoodRadiusForFootprint(bad), std::invalid_argument);
+  }
+}
+
 TEST(NeighborhoodRadiusForFoot, TenPercentOverTheHalfDiagonal) {
   EXPECT_NEAR(NeighborhoodRadiusForFoot(0.20, 0.10), 0.55 * std::sqrt(0.05), 1e-15);
   EXPECT_NEAR(NeighborhoodRadiusForFoot(0.20, 0.10), 0.123, 1e-3);

@@ -60,6 +60,10 @@ class Foot {
   /// Height (m) in S of the sole's lower surface above `p_S`, which must be in the footprint:
   /// 0 for a flat sole, R - sqrt(R^2 - |p|^2) for a ball.
   virtual double SoleHeight(const Eigen::Vector2d& p_S) const = 0;
+  /// The radius (m) of the smallest disk about S's origin that holds the footprint: a rectangle's
+  /// half-diagonal, a ball's radius. A patch must reach this far around the sole's centre to
+  /// contain the foot at every yaw.
+  virtual double FootprintRadius() const = 0;
   /// The footprint's outline in S (m), counter-clockwise; a disk is sampled by `samples` points.
   virtual std::vector<Eigen::Vector2d> FootprintOutline(int samples = 64) const = 0;
 

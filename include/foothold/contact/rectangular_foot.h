@@ -39,6 +39,7 @@ class RectangularFoot final : public Foot {
                       double tolerance_m) const override;
   bool InFootprint(const Eigen::Vector2d& p_S) const override;
   double SoleHeight(const Eigen::Vector2d& p_S) const override;
+  double FootprintRadius() const override;
   std::vector<Eigen::Vector2d> FootprintOutline(int samples = 64) const override;
   bool IsStable(const SupportPolygon& support) const override;
 

@@ -28,6 +28,12 @@ namespace foothold {
 /// @throws std::invalid_argument unless both dimensions are finite and > 0.
 double NeighborhoodRadiusForFoot(double foot_length_m, double foot_width_m);
 
+/// The same rule for any footprint: r = 1.1 * footprint_radius_m, the radius (m) of the
+/// smallest disk about the sole's centre that holds the footprint (Foot::FootprintRadius: a
+/// sole's half-diagonal, a ball's radius).
+/// @throws std::invalid_argument unless footprint_radius_m is finite and > 0.
+double NeighborhoodRadiusForFootprint(double footprint_radius_m);
+
 /// A user point snapped to the cloud.
 struct SnappedPoint {
   std::size_t index = 0;    ///< A nearest valid cloud point (ties broken arbitrarily).

@@ -1,0 +1,39 @@
+// Command-line helpers shared by the subcommands: the cloud file argument with its depth-image
+// options, and x,y,z vectors.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <Eigen/Core>
+
+#include "foothold/io/cloud_io.h"
+#include "foothold/io/point_cloud.h"
+
+namespace foothold::cli {
+
+/// A cloud file named on the command line, with what a depth image needs.
+struct CloudInput {
+  std::string path;
+  double depth_scale = 1000;       ///< depth units per meter of a .png
+  std::vector<double> intrinsics;  ///< fx, fy, cx, cy (pixels) of a .png
+};
+
+/// Adds the positional `cloud` argument and --depth-scale, --intrinsics to `cmd`.
+void AddCloudInput(CLI::App* cmd, CloudInput* input);
+
+/// Reads the cloud (cloud_io.h).
+/// @throws std::invalid_argument for a .png without --intrinsics; as ReadCloud otherwise.
+PointCloud ReadCloudInput(const CloudInput& input);
+
+/// Adds an option `name` taking x,y,z (three comma-separated numbers) into `value`.
+CLI::Option* AddVector3Option(CLI::App* cmd, const std::string& name, std::vector<double>* value,
+                              const std::string& description);
+
+/// Parses "x,y,z" (three finite numbers).
+/// @throws CLI::ValidationError naming `option` for anything else (a usage error).
+Eigen::Vector3d ParseVector3(std::string_view text, std::string_view option);
+
+}  // namespace foothold::cli

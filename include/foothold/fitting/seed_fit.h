@@ -1,0 +1,54 @@
+// Fitting patches at many seeds of one cloud: for each seed point c, the neighborhood N(c, r)
+// (neighborhood.h) is gathered and FitPatch (patch_fit.h) fits and validates a patch to it.
+// This is the first stage of the pipeline and what `foothold fit` runs.
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "foothold/fitting/fit_options.h"
+#include "foothold/fitting/neighborhood.h"
+#include "foothold/fitting/patch_fit.h"
+#include "foothold/io/point_cloud.h"
+
+namespace foothold {
+
+/// The fit at one seed.
+struct SeedFit {
+  /// The seed (m, cloud frame W): the neighborhood's centre.
+  Eigen::Vector3d seed_W = Eigen::Vector3d::Zero();
+  /// The number of valid cloud points in N(seed_W, radius_m), before FitOptions::max_points.
+  std::size_t num_points = 0;
+  /// The fit and its validation.
+  PatchFit fit;
+};
+
+/// How FitAtSeeds runs.
+struct SeedFitOptions {
+  /// The neighborhood radius r (m), finite and > 0.
+  double radius_m = 0.123;
+  /// The fit of each neighborhood. Its viewpoint_W is used as given (the caller sets it, e.g.
+  /// from PointCloud::sensor_origin).
+  FitOptions fit;
+  /// Worker threads, >= 0; 0: std::thread::hardware_concurrency(). Every seed is fitted on its
+  /// own, so the result does not depend on the number of threads (bit for bit).
+  int threads = 1;
+};
+
+/// The fit at each of `seeds_W` (m, cloud frame), in the order given. `index` must have been
+/// built over `cloud`.
+/// @throws std::invalid_argument if options are invalid (radius, threads, FitOptions::Validate),
+///     a seed is not finite, or `index` was built over a cloud of a different size.
+std::vector<SeedFit> FitAtSeeds(const PointCloud& cloud, const NeighborhoodIndex& index,
+                                std::span<const Eigen::Vector3d> seeds_W,
+                                const SeedFitOptions& options);
+
+/// The fit of one patch to all valid points of `cloud` (`foothold fit --whole`); seed_W is the
+/// centroid of the valid points (zero when there is none).
+/// @throws std::invalid_argument if options.fit is invalid.
+SeedFit FitWholeCloud(const PointCloud& cloud, const FitOptions& options);
+
+}  // namespace foothold

@@ -1,0 +1,155 @@
+// FitAtSeeds and FitWholeCloud: the same fit as FitPatch on the neighborhood gathered by hand,
+// in seed order, and clean failures.
+#include "foothold/fitting/seed_fit.h"
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <stdexcept>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "foothold/scene/simulate_scan.h"
+#include "foothold/scene/terrain.h"
+
+namespace foothold {
+namespace {
+
+PointCloud SceneCloud() {
+  DepthCamera camera;
+  camera.intrinsics = CameraIntrinsics::Scaled(160, 120);
+  return SimulateScan(DefaultTerrain(), camera, 7).cloud;
+}
+
+// The points of N(c, r) by brute force over the cloud, in index order.
+std::vector<Eigen::Vector3d> BruteNeighborhood(const PointCloud& cloud, const Eigen::Vector3d& c,
+                                               double r) {
+  std::vector<Eigen::Vector3d> out;
+  for (const Eigen::Vector3f& p : cloud.points) {
+    if (!IsValidPoint(p)) continue;
+    const Eigen::Vector3d q = p.cast<double>();
+    const Eigen::Vector3d d = q - c;
+    if (d.x() * d.x() + d.y() * d.y() + d.z() * d.z() <= r * r) out.push_back(q);
+  }
+  return out;
+}
+
+TEST(FitAtSeeds, EachSeedIsFitPatchOnItsNeighborhood) {
+  const PointCloud cloud = SceneCloud();
+  const NeighborhoodIndex index(cloud);
+  SeedFitOptions options;
+  options.fit.viewpoint_W = cloud.sensor_origin;
+  std::vector<Eigen::Vector3d> seeds_W;
+  std::mt19937_64 rng(3);
+  std::uniform_int_distribution<std::size_t> pick(0, cloud.size() - 1);
+  while (seeds_W.size() < 25) {
+    const Eigen::Vector3f& p = cloud.points[pick(rng)];
+    if (IsValidPoint(p)) seeds_W.push_back(p.cast<double>());
+  }
+  seeds_W.push_back({100.0, 100.0, 100.0});  // far from every point: an empty neighborhood
+  const std::vector<SeedFit> fits = FitAtSeeds(cloud, index, seeds_W, options);
+  ASSERT_EQ(fits.size(), seeds_W.size());
+  int accepted = 0;
+  for (std::size_t s = 0; s < seeds_W.size(); ++s) {
+    const std::vector<Eigen::Vector3d> points =
+        BruteNeighborhood(cloud, seeds_W[s], options.radius_m);
+    const PatchFit expected = FitPatch(points, options.fit);
+    EXPECT_EQ(fits[s].seed_W, seeds_W[s]);
+    EXPECT_EQ(fits[s].num_points, points.size());
+    EXPECT_EQ(fits[s].fit.rejection, expected.rejection) << s;
+    EXPECT_EQ(fits[s].fit.patch.has_value(), expected.patch.has_value());
+    if (expected.patch.has_value() && fits[s].fit.patch.has_value()) {
+      EXPECT_EQ(fits[s].fit.patch->k(), expected.patch->k());
+      EXPECT_EQ(fits[s].fit.patch->pose().t(), expected.patch->pose().t());
+    }
+    accepted += fits[s].fit.accepted() ? 1 : 0;
+  }
+  EXPECT_EQ(fits.back().num_points, 0u);
+  EXPECT_EQ(fits.back().fit.rejection, PatchRejection::kTooFewPoints);
+  // Most of the scene is fittable terrain at this radius.
+  EXPECT_GE(accepted, 15);
+}
+
+TEST(FitAtSeeds, NoSeedsNoFits) {
+  const PointCloud cloud = SceneCloud();
+  const NeighborhoodIndex index(cloud);
+  EXPECT_TRUE(FitAtSeeds(cloud, index, {}, SeedFitOptions{}).empty());
+}
+
+TEST(FitAtSeeds, BadOptionsAndSeedsThrowNamingTheField) {
+  const PointCloud cloud = SceneCloud();
+  const NeighborhoodIndex index(cloud);
+  const std::vector<Eigen::Vector3d> seeds_W = {cloud.sensor_origin};
+  const auto message = [&](const SeedFitOptions& options,
+                           const std::vector<Eigen::Vector3d>& seeds) -> std::string {
+    try {
+      FitAtSeeds(cloud, index, seeds, options);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "no throw";
+  };
+  for (const double bad : {0.0, -1.0, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    SeedFitOptions options;
+    options.radius_m = bad;
+    EXPECT_NE(message(options, seeds_W).find("radius_m"), std::string::npos);
+  }
+  SeedFitOptions threads;
+  threads.threads = -1;
+  EXPECT_NE(message(threads, seeds_W).find("threads = -1"), std::string::npos);
+  SeedFitOptions fit;
+  fit.fit.min_coverage = 2.0;
+  EXPECT_NE(message(fit, seeds_W).find("min_coverage"), std::string::npos);
+  EXPECT_NE(message({}, {{0.0, std::nan(""), 0.0}}).find("seeds_W[0]"), std::string::npos);
+
+  PointCloud other = cloud;
+  other.points.resize(10);
+  other.width = 10;
+  other.height = 1;
+  try {
+    FitAtSeeds(other, index, seeds_W, SeedFitOptions{});
+    ADD_FAILURE() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("index.cloud_size"), std::string::npos) << e.what();
+  }
+}
+
+TEST(FitWholeCloud, APlaneCloudGivesOnePlanePatchAtItsCentroid) {
+  PointCloud cloud;
+  double sx = 0.0, sy = 0.0;
+  for (int i = 0; i < 40; ++i) {
+    for (int j = 0; j < 40; ++j) {
+      const float x = 0.005f * static_cast<float>(i), y = 0.005f * static_cast<float>(j);
+      cloud.points.emplace_back(x, y, 0.5f);
+      sx += x;
+      sy += y;
+    }
+  }
+  cloud.points.emplace_back(std::nanf(""), 0.0f, 0.0f);  // invalid: ignored
+  cloud.width = static_cast<std::uint32_t>(cloud.points.size());
+  FitOptions options;
+  options.viewpoint_W = {0.1, 0.1, 2.0};
+  const SeedFit fit = FitWholeCloud(cloud, options);
+  EXPECT_EQ(fit.num_points, 1600u);
+  EXPECT_NEAR(fit.seed_W.x(), sx / 1600, 1e-6);
+  EXPECT_NEAR(fit.seed_W.y(), sy / 1600, 1e-6);
+  EXPECT_NEAR(fit.seed_W.z(), 0.5, 1e-6);
+  ASSERT_TRUE(fit.fit.accepted()) << fit.fit.message;
+  EXPECT_EQ(fit.fit.patch->surface(), SurfaceType::kPlane);
+  EXPECT_LT(fit.fit.rms_distance_m, 1e-6);
+}
+
+TEST(FitWholeCloud, AnEmptyCloudIsAStatusNotAnError) {
+  const SeedFit fit = FitWholeCloud(PointCloud{}, FitOptions{});
+  EXPECT_EQ(fit.num_points, 0u);
+  EXPECT_EQ(fit.seed_W, Eigen::Vector3d::Zero());
+  EXPECT_EQ(fit.fit.rejection, PatchRejection::kTooFewPoints);
+  EXPECT_FALSE(fit.fit.patch.has_value());
+  FitOptions bad;
+  bad.max_residual_m = 0.0;
+  EXPECT_THROW(FitWholeCloud(PointCloud{}, bad), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace foothold
