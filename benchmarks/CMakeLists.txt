@@ -1,6 +1,13 @@
 find_package(benchmark REQUIRED)
-# Ceres, for fit_benchmark's comparison only (optional).
+# Ceres and PCL's moving least squares, for fit_benchmark's comparisons only (optional). PCL's
+# VTK needs MPI::MPI_C (see tests/CMakeLists.txt for the stand-in target).
 find_package(Ceres QUIET)
+enable_language(C)
+find_package(MPI QUIET COMPONENTS C)
+if(NOT TARGET MPI::MPI_C)
+  add_library(MPI::MPI_C INTERFACE IMPORTED)
+endif()
+find_package(PCL 1.10 QUIET COMPONENTS common search kdtree surface)
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_benchmark.cpp)
 foreach(source ${BENCH_SOURCES})
   get_filename_component(name ${source} NAME_WE)
@@ -10,6 +17,11 @@ foreach(source ${BENCH_SOURCES})
   if(name STREQUAL "fit_benchmark" AND Ceres_FOUND)
     target_link_libraries(${name} PRIVATE Ceres::ceres)
     target_compile_definitions(${name} PRIVATE FOOTHOLD_HAVE_CERES=1)
+  endif()
+  if(name STREQUAL "fit_benchmark" AND PCL_FOUND)
+    target_include_directories(${name} SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+    target_link_libraries(${name} PRIVATE ${PCL_LIBRARIES})
+    target_compile_definitions(${name} PRIVATE FOOTHOLD_HAVE_PCL=1)
   endif()
 endforeach()
 

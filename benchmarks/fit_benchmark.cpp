@@ -33,6 +33,11 @@
 #ifdef FOOTHOLD_HAVE_CERES
 #include <ceres/ceres.h>
 #endif
+#ifdef FOOTHOLD_HAVE_PCL
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <pcl/surface/mls.h>
+#endif
 
 namespace foothold {
 namespace {
@@ -214,6 +219,66 @@ BENCHMARK(BM_Ceres_ParaboloidSolve)
                    {static_cast<int>(ceres::DENSE_NORMAL_CHOLESKY),
                     static_cast<int>(ceres::DENSE_QR)}})
     ->Unit(benchmark::kMicrosecond);
+#endif
+
+#ifdef FOOTHOLD_HAVE_PCL
+// PCL's moving least squares with a second-order polynomial: the closest peer to one patch fit
+// (a PCA plane, then a weighted least-squares height field z = c0 + c1 v + c2 v^2 + c3 u +
+// c4 u v + c5 u^2 over it). One local surface over the whole neighborhood, about the point
+// nearest its centroid, with PCL's default Gaussian weight exp(-d^2 / r^2) and r the radius
+// that holds every point.
+pcl::PointCloud<pcl::PointXYZ> ToPcl(const std::vector<Eigen::Vector3d>& points) {
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  for (const Eigen::Vector3d& p : points) {
+    cloud.push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                                  static_cast<float>(p.z())));
+  }
+  return cloud;
+}
+
+void BM_PclMls_OneSurface(benchmark::State& state) {
+  const std::vector<Eigen::Vector3d> points = Neighborhood(static_cast<int>(state.range(0)));
+  const pcl::PointCloud<pcl::PointXYZ> cloud = ToPcl(points);
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : points) centroid += p;
+  centroid /= static_cast<double>(points.size());
+  pcl::index_t centre = 0;
+  double radius = 0.0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if ((points[i] - centroid).norm() < (points[centre] - centroid).norm()) {
+      centre = static_cast<pcl::index_t>(i);
+    }
+  }
+  for (const Eigen::Vector3d& p : points) radius = std::max(radius, (p - points[centre]).norm());
+  pcl::Indices all(points.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<pcl::index_t>(i);
+  for (auto _ : state) {
+    pcl::MLSResult result;
+    result.computeMLSSurface(cloud, centre, all, radius, 2);
+    benchmark::DoNotOptimize(result.c_vec.data());
+  }
+  state.SetLabel("order 2");
+}
+BENCHMARK(BM_PclMls_OneSurface)->Arg(50)->Arg(500)->Arg(5000)->Unit(benchmark::kMicrosecond);
+
+// The whole MovingLeastSquares filter over the neighborhood (one local fit per point, as a
+// smoothing pass runs it), for scale: it fits n surfaces where foothold fits one.
+void BM_PclMls_Process(benchmark::State& state) {
+  const pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(
+      new pcl::PointCloud<pcl::PointXYZ>(ToPcl(Neighborhood(static_cast<int>(state.range(0))))));
+  for (auto _ : state) {
+    pcl::MovingLeastSquares<pcl::PointXYZ, pcl::PointNormal> mls;
+    mls.setInputCloud(cloud);
+    mls.setPolynomialOrder(2);
+    mls.setSearchRadius(0.04);
+    mls.setComputeNormals(true);
+    pcl::PointCloud<pcl::PointNormal> out;
+    mls.process(out);
+    benchmark::DoNotOptimize(out.size());
+  }
+  state.SetLabel("order 2, r = 4 cm, per point");
+}
+BENCHMARK(BM_PclMls_Process)->Arg(50)->Arg(500)->Unit(benchmark::kMicrosecond);
 #endif
 
 }  // namespace
