@@ -10,14 +10,6 @@
 namespace foothold {
 namespace {
 
-constexpr SurfaceType kAllSurfaces[] = {SurfaceType::kPlane,
-                                        SurfaceType::kEllipticParaboloid,
-                                        SurfaceType::kHyperbolicParaboloid,
-                                        SurfaceType::kCylindricParaboloid,
-                                        SurfaceType::kCircularParaboloid,
-                                        SurfaceType::kSphere,
-                                        SurfaceType::kCylinder};
-
 std::string KText(const Eigen::Vector2d& k) {
   return "[" + internal::ToText(k.x()) + ", " + internal::ToText(k.y()) + "]";
 }
@@ -93,7 +85,7 @@ std::string_view ToString(SurfaceType type) {
 }
 
 SurfaceType SurfaceTypeFromString(std::string_view name, std::string_view field) {
-  for (SurfaceType t : kAllSurfaces) {
+  for (SurfaceType t : kAllSurfaceTypes) {
     if (ToString(t) == name) return t;
   }
   ThrowInvalid(field, "\"" + std::string(name) + "\"",

@@ -8,11 +8,11 @@
 #include <Eigen/Geometry>
 
 #include "foothold/patch/boundary.h"
+#include "support/random_patch.h"
 
 namespace foothold::testing {
 
-constexpr BoundaryType kAllBoundaryTypes[] = {BoundaryType::kCircle, BoundaryType::kEllipse,
-                                              BoundaryType::kRectangle, BoundaryType::kQuad};
+using test::kAllBoundaryTypes;
 
 inline double Uniform(std::mt19937& rng, double lo, double hi) {
   return std::uniform_real_distribution<double>(lo, hi)(rng);
@@ -20,18 +20,7 @@ inline double Uniform(std::mt19937& rng, double lo, double hi) {
 
 /// A boundary of `type` with sizes in [0.05, 1] m and, for quads, gamma in [0.05, pi/2 - 0.05].
 inline Boundary RandomBoundary(std::mt19937& rng, BoundaryType type) {
-  const auto size = [&rng] { return Uniform(rng, 0.05, 1.0); };
-  switch (type) {
-    case BoundaryType::kCircle:
-      return Boundary::Circle(size());
-    case BoundaryType::kEllipse:
-      return Boundary::Ellipse(size(), size());
-    case BoundaryType::kRectangle:
-      return Boundary::Rectangle(size(), size());
-    case BoundaryType::kQuad:
-      return Boundary::Quad(size(), size(), size(), size(), Uniform(rng, 0.05, M_PI / 2 - 0.05));
-  }
-  return Boundary::Circle(1.0);
+  return test::RandomBoundaryIn(type, {0.05, 1.0, 0.05, M_PI / 2 - 0.05}, rng);
 }
 
 /// A point drawn uniformly from the boundary's bounding box, enlarged by `grow` about its

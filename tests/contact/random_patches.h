@@ -12,13 +12,8 @@
 
 namespace foothold::test {
 
-inline constexpr SurfaceType kAllSurfaces[] = {SurfaceType::kPlane,
-                                               SurfaceType::kEllipticParaboloid,
-                                               SurfaceType::kHyperbolicParaboloid,
-                                               SurfaceType::kCylindricParaboloid,
-                                               SurfaceType::kCircularParaboloid,
-                                               SurfaceType::kSphere,
-                                               SurfaceType::kCylinder};
+using ::foothold::kAllSurfaceTypes;
+inline constexpr auto& kAllSurfaces = kAllSurfaceTypes;
 
 class Random {
  public:

@@ -7,28 +7,16 @@
 #include <gtest/gtest.h>
 
 #include "foothold/fitting/convex_hull.h"
+#include "support/random_patch.h"
 
 namespace foothold {
 namespace {
 
 Boundary RandomBoundary(BoundaryType type, std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> len(0.05, 0.4);
-  std::uniform_real_distribution<double> gamma(0.2, 1.35);
-  switch (type) {
-    case BoundaryType::kCircle:
-      return Boundary::Circle(len(rng));
-    case BoundaryType::kEllipse:
-      return Boundary::Ellipse(len(rng), len(rng));
-    case BoundaryType::kRectangle:
-      return Boundary::Rectangle(len(rng), len(rng));
-    case BoundaryType::kQuad:
-      return Boundary::Quad(len(rng), len(rng), len(rng), len(rng), gamma(rng));
-  }
-  return Boundary::Circle(1.0);
+  return test::RandomBoundaryIn(type, {0.05, 0.4, 0.2, 1.35}, rng);
 }
 
-constexpr BoundaryType kTypes[] = {BoundaryType::kCircle, BoundaryType::kEllipse,
-                                   BoundaryType::kRectangle, BoundaryType::kQuad};
+constexpr auto& kTypes = test::kAllBoundaryTypes;
 
 TEST(DiskRectangleArea, ClosedFormCases) {
   EXPECT_NEAR(DiskRectangleArea(-2, 2, -2, 2), M_PI, 1e-15);

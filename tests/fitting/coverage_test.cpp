@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "foothold/fitting/cell_overlap.h"
+#include "support/random_patch.h"
 
 namespace foothold {
 namespace {
@@ -22,23 +23,10 @@ Pose RandomPose(std::mt19937_64& rng) {
 }
 
 Boundary RandomBoundary(BoundaryType type, std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> len(0.05, 0.3);
-  std::uniform_real_distribution<double> gamma(0.4, 1.2);
-  switch (type) {
-    case BoundaryType::kCircle:
-      return Boundary::Circle(len(rng));
-    case BoundaryType::kEllipse:
-      return Boundary::Ellipse(len(rng), len(rng));
-    case BoundaryType::kRectangle:
-      return Boundary::Rectangle(len(rng), len(rng));
-    case BoundaryType::kQuad:
-      return Boundary::Quad(len(rng), len(rng), len(rng), len(rng), gamma(rng));
-  }
-  return Boundary::Circle(1.0);
+  return test::RandomBoundaryIn(type, {0.05, 0.3, 0.4, 1.2}, rng);
 }
 
-constexpr BoundaryType kTypes[] = {BoundaryType::kCircle, BoundaryType::kEllipse,
-                                   BoundaryType::kRectangle, BoundaryType::kQuad};
+constexpr auto& kTypes = test::kAllBoundaryTypes;
 
 // Uniform points over the boundary, kept only where `keep` holds; heights on the patch surface.
 template <typename Keep>

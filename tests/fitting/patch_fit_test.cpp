@@ -11,31 +11,14 @@
 
 #include "foothold/patch/sampling.h"
 #include "support/surface_sampler.h"
+#include "support/type_cases.h"
 
 namespace foothold {
 namespace {
 
-struct Case {
-  std::string name;
-  SurfaceType surface;
-  Eigen::Vector2d k;
-  Boundary boundary;
-};
+using Case = test::TypeCase;
 
-std::vector<Case> Cases() {
-  return {
-      {"elliptic", SurfaceType::kEllipticParaboloid, {2.0, 5.0}, Boundary::Ellipse(0.1, 0.08)},
-      {"hyperbolic", SurfaceType::kHyperbolicParaboloid, {-3.0, 4.0}, Boundary::Ellipse(0.1, 0.09)},
-      {"cylindric", SurfaceType::kCylindricParaboloid, {0.0, 6.0}, Boundary::Rectangle(0.1, 0.08)},
-      {"circular", SurfaceType::kCircularParaboloid, {4.0, 4.0}, Boundary::Circle(0.1)},
-      {"plane circle", SurfaceType::kPlane, {0.0, 0.0}, Boundary::Circle(0.1)},
-      {"plane ellipse", SurfaceType::kPlane, {0.0, 0.0}, Boundary::Ellipse(0.12, 0.07)},
-      {"plane rectangle", SurfaceType::kPlane, {0.0, 0.0}, Boundary::Rectangle(0.1, 0.06)},
-      {"plane quad", SurfaceType::kPlane, {0.0, 0.0}, Boundary::Quad(0.1, 0.08, 0.12, 0.09, 0.6)},
-      {"sphere", SurfaceType::kSphere, {-9.5, -9.5}, Boundary::Circle(0.1)},
-      {"cylinder", SurfaceType::kCylinder, {0.0, -9.5}, Boundary::Rectangle(0.1, 0.1)},
-  };
-}
+std::vector<Case> Cases() { return test::FootholdScaleTypeCases(); }
 
 // Worst relative error of the boundary parameters against the truth scaled by
 // sqrt(coverage probability) (boundary_fit.h), lengths only.

@@ -19,13 +19,7 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 using Eigen::Vector2d;
 using Eigen::Vector3d;
 
-constexpr SurfaceType kAllTypes[] = {SurfaceType::kPlane,
-                                     SurfaceType::kEllipticParaboloid,
-                                     SurfaceType::kHyperbolicParaboloid,
-                                     SurfaceType::kCylindricParaboloid,
-                                     SurfaceType::kCircularParaboloid,
-                                     SurfaceType::kSphere,
-                                     SurfaceType::kCylinder};
+constexpr auto& kAllTypes = kAllSurfaceTypes;
 
 bool IsCap(SurfaceType s) { return s == SurfaceType::kSphere || s == SurfaceType::kCylinder; }
 

@@ -14,13 +14,7 @@ namespace {
 using Eigen::Vector2d;
 using Eigen::Vector3d;
 
-constexpr SurfaceType kAllTypes[] = {SurfaceType::kPlane,
-                                     SurfaceType::kEllipticParaboloid,
-                                     SurfaceType::kHyperbolicParaboloid,
-                                     SurfaceType::kCylindricParaboloid,
-                                     SurfaceType::kCircularParaboloid,
-                                     SurfaceType::kSphere,
-                                     SurfaceType::kCylinder};
+constexpr auto& kAllTypes = kAllSurfaceTypes;
 
 bool IsCap(SurfaceType s) { return s == SurfaceType::kSphere || s == SurfaceType::kCylinder; }
 double CapK(const Patch& p) { return p.surface() == SurfaceType::kSphere ? p.k().x() : p.k().y(); }

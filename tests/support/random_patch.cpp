@@ -25,20 +25,9 @@ Pose RandomPose(std::mt19937_64& rng) {
 }
 
 Boundary RandomBoundary(BoundaryType type, std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> log_size(std::log(0.02), std::log(0.5));
-  std::uniform_real_distribution<double> gamma(0.05, M_PI / 2 - 0.05);
-  auto size = [&] { return std::exp(log_size(rng)); };
-  switch (type) {
-    case BoundaryType::kCircle:
-      return Boundary::Circle(size());
-    case BoundaryType::kEllipse:
-      return Boundary::Ellipse(size(), size());
-    case BoundaryType::kRectangle:
-      return Boundary::Rectangle(size(), size());
-    case BoundaryType::kQuad:
-      return Boundary::Quad(size(), size(), size(), size(), gamma(rng));
-  }
-  return Boundary::Circle(1.0);
+  BoundaryRange range;
+  range.log_uniform = true;
+  return RandomBoundaryIn(type, range, rng);
 }
 
 Patch RandomPatch(const PatchCombo& combo, std::mt19937_64& rng) {

@@ -21,6 +21,10 @@ namespace foothold {
 
 enum class BoundaryType { kCircle, kEllipse, kRectangle, kQuad };
 
+/// Every boundary type, in declaration order.
+inline constexpr BoundaryType kAllBoundaryTypes[] = {BoundaryType::kCircle, BoundaryType::kEllipse,
+                                                     BoundaryType::kRectangle, BoundaryType::kQuad};
+
 /// "circle", "ellipse", "rectangle" or "quad".
 std::string_view ToString(BoundaryType type);
 /// @throws std::invalid_argument naming `field` for an unknown name.

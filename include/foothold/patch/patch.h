@@ -43,6 +43,15 @@ enum class SurfaceType {
   kCylinder,
 };
 
+/// Every surface type, in declaration order.
+inline constexpr SurfaceType kAllSurfaceTypes[] = {SurfaceType::kPlane,
+                                                   SurfaceType::kEllipticParaboloid,
+                                                   SurfaceType::kHyperbolicParaboloid,
+                                                   SurfaceType::kCylindricParaboloid,
+                                                   SurfaceType::kCircularParaboloid,
+                                                   SurfaceType::kSphere,
+                                                   SurfaceType::kCylinder};
+
 /// The JSON name of a surface type ("plane", "elliptic_paraboloid", ..., "sphere", "cylinder").
 std::string_view ToString(SurfaceType type);
 /// @throws std::invalid_argument naming `field` for an unknown name.
