@@ -58,24 +58,25 @@ void RequireSpread(const Eigen::Matrix2d& S, std::size_t count) {
   }
 }
 
-// Drops points beyond the Kannan-Lovasz-Simonovits bound (see the header), twice.
-std::vector<Eigen::Vector2d> DropOutliers(std::vector<Eigen::Vector2d> u) {
+// Drops points beyond the Kannan-Lovasz-Simonovits bound (see the header), twice, in place
+// (keeping the order); `m` holds the moments of `u` and is kept up to date.
+void DropOutliers(std::vector<Eigen::Vector2d>* u, Moments* m) {
+  const double limit = kOutlierMahalanobis * kOutlierMahalanobis;
   for (int pass = 0; pass < 2; ++pass) {
-    const Moments m = ComputeMoments(u);
-    const Eigen::Vector2d lambda = Eigenvalues(m.central);
-    if (!(lambda(0) > kDegenerateRatio * lambda(1))) return u;  // reported by RequireSpread
-    const Eigen::Matrix2d inverse = m.central.inverse();
-    const double limit = kOutlierMahalanobis * kOutlierMahalanobis;
-    std::vector<Eigen::Vector2d> kept;
-    kept.reserve(u.size());
-    for (const Eigen::Vector2d& v : u) {
-      const Eigen::Vector2d c = v - m.mean;
-      if (c.dot(inverse * c) <= limit) kept.push_back(v);
-    }
-    if (kept.size() == u.size() || kept.size() < 3) return u;
-    u.swap(kept);
+    const Eigen::Vector2d lambda = Eigenvalues(m->central);
+    if (!(lambda(0) > kDegenerateRatio * lambda(1))) return;  // reported by RequireSpread
+    const Eigen::Matrix2d inverse = m->central.inverse();
+    const auto inside = [&](const Eigen::Vector2d& v) {
+      const Eigen::Vector2d c = v - m->mean;
+      return c.dot(inverse * c) <= limit;
+    };
+    const std::size_t kept = static_cast<std::size_t>(std::count_if(u->begin(), u->end(), inside));
+    if (kept == u->size() || kept < 3) return;
+    u->erase(
+        std::remove_if(u->begin(), u->end(), [&](const Eigen::Vector2d& v) { return !inside(v); }),
+        u->end());
+    *m = ComputeMoments(*u);
   }
-  return u;
 }
 
 // X_WL moved by `offset` in its xy plane and spun by `spin` (rad) about its z axis.
@@ -129,9 +130,9 @@ double ClampToRim(double d, double k_abs) {
   return d;
 }
 
+// `m`: the moments of `u`.
 BoundaryFit FitPlane(const Pose& X_WL, BoundaryType type, const std::vector<Eigen::Vector2d>& u,
-                     double scale) {
-  const Moments m = ComputeMoments(u);
+                     const Moments& m, double scale) {
   switch (type) {
     case BoundaryType::kCircle: {
       const double radius = 2.0 * std::sqrt(Eigenvalues(m.central)(0)) * scale;
@@ -229,29 +230,32 @@ BoundaryFit FitBoundary(SurfaceType surface, const Eigen::Vector2d& k, const Pos
     }
     u.push_back(X_WL.ToLocal(points_W[i]).head<2>());
   }
-  RequireSpread(ComputeMoments(u).central, u.size());
-  u = DropOutliers(std::move(u));
-  RequireSpread(ComputeMoments(u).central, u.size());
+  // The moments are computed once and again only when outliers were dropped.
+  Moments moments = ComputeMoments(u);
+  RequireSpread(moments.central, u.size());
+  const std::size_t before = u.size();
+  DropOutliers(&u, &moments);
+  if (u.size() != before) RequireSpread(moments.central, u.size());
   const double scale = std::sqrt(coverage_probability);
 
   switch (surface) {
     case SurfaceType::kPlane:
-      return FitPlane(X_WL, boundary, u, scale);
+      return FitPlane(X_WL, boundary, u, moments, scale);
     case SurfaceType::kCircularParaboloid:
     case SurfaceType::kSphere: {
-      double radius = 2.0 * std::sqrt(Eigenvalues(ComputeMoments(u).raw)(0)) * scale;
+      double radius = 2.0 * std::sqrt(Eigenvalues(moments.raw)(0)) * scale;
       if (surface == SurfaceType::kSphere) radius = ClampToRim(radius, std::abs(k.x()));
       return {Boundary::Circle(radius), X_WL};
     }
     case SurfaceType::kEllipticParaboloid:
     case SurfaceType::kHyperbolicParaboloid: {
-      const Eigen::Vector2d d = AlignedRadiiInsideMomentEllipse(ComputeMoments(u).raw, 2.0) * scale;
+      const Eigen::Vector2d d = AlignedRadiiInsideMomentEllipse(moments.raw, 2.0) * scale;
       return {Boundary::Ellipse(d.x(), d.y()), X_WL};
     }
     case SurfaceType::kCylindricParaboloid:
     case SurfaceType::kCylinder: {
       const int axis = (surface == SurfaceType::kCylinder || k.x() == 0.0) ? 0 : 1;
-      const double slide = ComputeMoments(u).mean(axis);
+      const double slide = moments.mean(axis);
       for (Eigen::Vector2d& v : u) v(axis) -= slide;
       Eigen::Vector2d d =
           AlignedRadiiInsideMomentEllipse(ComputeMoments(u).raw, std::sqrt(3.0)) * scale;

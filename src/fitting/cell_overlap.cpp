@@ -47,8 +47,10 @@ double DiskRectangleArea(double x0, double x1, double y0, double y1) {
     const bool top_is_line = y1 < s;      // upper end of the strip: y1 or s(x)
     const bool bottom_is_line = y0 > -s;  // lower end: y0 or -s(x)
     if ((top_is_line ? y1 : s) <= (bottom_is_line ? y0 : -s)) continue;  // empty strip
-    const double chord = HalfChordPrimitive(v) - HalfChordPrimitive(u);  // integral of s
     const double width = v - u;
+    // The integral of s over the strip, needed only where the circle bounds it.
+    const double chord =
+        top_is_line && bottom_is_line ? 0.0 : HalfChordPrimitive(v) - HalfChordPrimitive(u);
     const double top = top_is_line ? y1 * width : chord;
     const double bottom = bottom_is_line ? y0 * width : -chord;
     area += top - bottom;

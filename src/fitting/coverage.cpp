@@ -49,11 +49,20 @@ CoverageResult ComputeCoverage(const Patch& patch, std::span<const Eigen::Vector
   std::vector<int> inside_count(static_cast<std::size_t>(ni * nj), 0);
   std::vector<int> outside_count(inside_count.size(), 0);
   std::vector<std::int64_t> far_cells;
+  // u = (R^T (p - t)).xy, with scalars in the order Eigen's product sums (vector code here
+  // reloads values just stored one by one, which stalls on store forwarding).
+  const Eigen::Matrix3d& R = patch.pose().R();
+  const Eigen::Vector3d& t = patch.pose().t();
   for (std::size_t n = 0; n < points_W.size(); ++n) {
-    if (!points_W[n].allFinite()) {
+    const Eigen::Vector3d& p = points_W[n];
+    if (!p.allFinite()) {
       ThrowInvalid("points_W[" + std::to_string(n) + "]", "non-finite", "must be finite (m)");
     }
-    const Eigen::Vector2d u = patch.pose().ToLocal(points_W[n]).head<2>();
+    const double dx = p.x() - t.x();
+    const double dy = p.y() - t.y();
+    const double dz = p.z() - t.z();
+    const Eigen::Vector2d u(R(0, 0) * dx + R(1, 0) * dy + R(2, 0) * dz,
+                            R(0, 1) * dx + R(1, 1) * dy + R(2, 1) * dz);
     const double fi = std::floor(u.x() / w) - static_cast<double>(i0);
     const double fj = std::floor(u.y() / w) - static_cast<double>(j0);
     if (fi >= 0.0 && fi < ni_d && fj >= 0.0 && fj < nj_d) {

@@ -81,11 +81,17 @@ std::string_view ToString(PatchRejection rejection) {
 PatchFit FitPatch(std::span<const Eigen::Vector3d> points_W, const FitOptions& options) {
   options.Validate();
   PatchFit fit;
-  // The boundary and the validation use every finite point (not a max_points subsample).
-  std::vector<Eigen::Vector3d> points;
-  points.reserve(points_W.size());
-  for (const Eigen::Vector3d& p : points_W) {
-    if (p.allFinite()) points.push_back(p);
+  // The boundary and the validation use every finite point (not a max_points subsample): the
+  // input itself when all are finite, else a finite copy.
+  std::vector<Eigen::Vector3d> finite;
+  std::span<const Eigen::Vector3d> points = points_W;
+  if (!std::all_of(points_W.begin(), points_W.end(),
+                   [](const Eigen::Vector3d& p) { return p.allFinite(); })) {
+    finite.reserve(points_W.size());
+    for (const Eigen::Vector3d& p : points_W) {
+      if (p.allFinite()) finite.push_back(p);
+    }
+    points = finite;
   }
   const int n = static_cast<int>(points.size());
 

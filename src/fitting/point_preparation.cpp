@@ -14,11 +14,17 @@ PreparedPoints PreparePoints(std::span<const Eigen::Vector3d> points_W, const Fi
                              int min_points) {
   PreparedPoints out;
   // The working copy becomes p_P in place (one allocation; the input is never modified).
+  // Without subsampling the centroid's sum is taken in the same pass (the same sum, in the same
+  // order, as below).
   std::vector<Eigen::Vector3d>& kept = out.p_P;
   kept.reserve(points_W.size());
+  const std::size_t max_points = static_cast<std::size_t>(options.max_points);
+  const bool subsample = max_points > 0 && points_W.size() > max_points;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (const Eigen::Vector3d& p : points_W) {
     if (p.allFinite()) {
       kept.push_back(p);
+      if (!subsample) sum += p;
     } else {
       ++out.num_dropped;
     }
@@ -27,7 +33,6 @@ PreparedPoints PreparePoints(std::span<const Eigen::Vector3d> points_W, const Fi
     out.status = FitStatus::kNonFinitePoints;
     return out;
   }
-  const std::size_t max_points = static_cast<std::size_t>(options.max_points);
   if (max_points > 0 && kept.size() > max_points) {
     // Deterministic, evenly spread over the input order: floor(i n / max_points).
     const std::uint64_t n = kept.size();
@@ -43,8 +48,11 @@ PreparedPoints PreparePoints(std::span<const Eigen::Vector3d> points_W, const Fi
   }
 
   const double n = static_cast<double>(kept.size());
-  Eigen::Vector3d m = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3d& p : kept) m += p;
+  Eigen::Vector3d m = sum;
+  if (subsample) {
+    m.setZero();
+    for (const Eigen::Vector3d& p : kept) m += p;
+  }
   m /= n;
   Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
   for (const Eigen::Vector3d& p : kept) {

@@ -1,6 +1,7 @@
 #include "foothold/fitting/quadric_model.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <Eigen/Geometry>
@@ -64,18 +65,71 @@ double QuadricFirstOrderDistance(const QuadricVector& b, const Eigen::Vector3d& 
   return f / g.norm();
 }
 
+// S = sum_i v v^T, v = (1, x, y, z, x^2, xy, xz, y^2, yz, z^2): the 54 sums of the lower
+// triangle below (0, 0) (the count), each the sum over the points of v_c v_r, in pairs added as
+// one vector built in registers (a vector v stored entry by entry and reloaded stalls on store
+// forwarding).
+
+namespace {
+
+constexpr int kLowerSums = 54;
+// The (r, c) of each sum, in the order accumulated below.
+constexpr int kLowerEntry[kLowerSums][2] = {
+    {1, 0}, {1, 1}, {2, 0}, {2, 1}, {2, 2}, {3, 0}, {3, 1}, {3, 2}, {3, 3}, {4, 0}, {4, 1},
+    {4, 2}, {4, 3}, {4, 4}, {5, 0}, {5, 1}, {5, 2}, {5, 3}, {5, 4}, {5, 5}, {6, 0}, {6, 1},
+    {6, 2}, {6, 3}, {6, 4}, {6, 5}, {6, 6}, {7, 0}, {7, 1}, {7, 2}, {7, 3}, {7, 4}, {7, 5},
+    {7, 6}, {7, 7}, {8, 0}, {8, 1}, {8, 2}, {8, 3}, {8, 4}, {8, 5}, {8, 6}, {8, 7}, {8, 8},
+    {9, 0}, {9, 1}, {9, 2}, {9, 3}, {9, 4}, {9, 5}, {9, 6}, {9, 7}, {9, 8}, {9, 9}};
+
+}  // namespace
+
 QuadricMoments::QuadricMoments(std::span<const Eigen::Vector3d> points) {
-  Eigen::Matrix<double, 10, 10> S = Eigen::Matrix<double, 10, 10>::Zero();
-  Eigen::Matrix<double, 10, 1> v;
+  std::array<Eigen::Vector2d, kLowerSums / 2> pairs;
+  for (Eigen::Vector2d& pair : pairs) pair.setZero();
   for (const Eigen::Vector3d& p : points) {
     const double x = p.x();
     const double y = p.y();
     const double z = p.z();
-    v << 1.0, x, y, z, x * x, x * y, x * z, y * y, y * z, z * z;
-    internal::AddOuterLower(&S, v, 1.0);
+    const double xx = x * x;
+    const double xy = x * y;
+    const double xz = x * z;
+    const double yy = y * y;
+    const double yz = y * z;
+    const double zz = z * z;
+    pairs[0] += Eigen::Vector2d(x, x * x);
+    pairs[1] += Eigen::Vector2d(y, x * y);
+    pairs[2] += Eigen::Vector2d(y * y, z);
+    pairs[3] += Eigen::Vector2d(x * z, y * z);
+    pairs[4] += Eigen::Vector2d(z * z, xx);
+    pairs[5] += Eigen::Vector2d(x * xx, y * xx);
+    pairs[6] += Eigen::Vector2d(z * xx, xx * xx);
+    pairs[7] += Eigen::Vector2d(xy, x * xy);
+    pairs[8] += Eigen::Vector2d(y * xy, z * xy);
+    pairs[9] += Eigen::Vector2d(xx * xy, xy * xy);
+    pairs[10] += Eigen::Vector2d(xz, x * xz);
+    pairs[11] += Eigen::Vector2d(y * xz, z * xz);
+    pairs[12] += Eigen::Vector2d(xx * xz, xy * xz);
+    pairs[13] += Eigen::Vector2d(xz * xz, yy);
+    pairs[14] += Eigen::Vector2d(x * yy, y * yy);
+    pairs[15] += Eigen::Vector2d(z * yy, xx * yy);
+    pairs[16] += Eigen::Vector2d(xy * yy, xz * yy);
+    pairs[17] += Eigen::Vector2d(yy * yy, yz);
+    pairs[18] += Eigen::Vector2d(x * yz, y * yz);
+    pairs[19] += Eigen::Vector2d(z * yz, xx * yz);
+    pairs[20] += Eigen::Vector2d(xy * yz, xz * yz);
+    pairs[21] += Eigen::Vector2d(yy * yz, yz * yz);
+    pairs[22] += Eigen::Vector2d(zz, x * zz);
+    pairs[23] += Eigen::Vector2d(y * zz, z * zz);
+    pairs[24] += Eigen::Vector2d(xx * zz, xy * zz);
+    pairs[25] += Eigen::Vector2d(xz * zz, yy * zz);
+    pairs[26] += Eigen::Vector2d(yz * zz, zz * zz);
   }
-  internal::SymmetrizeFromLower(&S);
-  S_ = S;
+  S_(0, 0) = static_cast<double>(points.size());
+  for (int n = 0; n < kLowerSums; ++n) {
+    const int r = kLowerEntry[n][0];
+    const int c = kLowerEntry[n][1];
+    S_(r, c) = S_(c, r) = pairs[static_cast<std::size_t>(n / 2)](n % 2);
+  }
   count_ = static_cast<int>(points.size());
 }
 

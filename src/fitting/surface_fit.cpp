@@ -195,8 +195,10 @@ QuadricProblem MakeProblem(const Setup& setup, const PreparedPoints& prep,
                         ctx.loss == RobustLoss::kNone ? 1.0 : ctx.scale_f, &moments);
 }
 
+// `known` (if given) holds the statistics of `sol` already computed.
 Candidate Evaluate(Solution sol, const PreparedPoints& prep, const QuadricMoments& moments,
-                   const FitOptions& o, const LossContext& ctx) {
+                   const FitOptions& o, const LossContext& ctx,
+                   const QuadricStatistics* known = nullptr) {
   Candidate c;
   c.solution = std::move(sol);
   const Solution& s = c.solution;
@@ -205,7 +207,7 @@ Candidate Evaluate(Solution sol, const PreparedPoints& prep, const QuadricMoment
   c.decisions = Decide(s.setup.model, b, prep, o);
   c.surface = Finalize(s.setup.model, b, c.decisions, prep);
   if (!IsValidSurface(c.surface)) return c;
-  c.stats = MakeProblem(s.setup, prep, moments, ctx).Statistics(s.a);
+  c.stats = known != nullptr ? *known : MakeProblem(s.setup, prep, moments, ctx).Statistics(s.a);
   const int dof = c.stats.count - static_cast<int>(s.a.size());
   c.error_m = dof > 0 ? std::sqrt(c.stats.sum_squared_distances / dof) : kNaN;
   c.valid = true;
@@ -223,7 +225,9 @@ struct Fitter {
   Solution SolveSetup(const Setup& setup, bool candidate = false) {
     return Solve(setup, prep.p_P, moments, o, &ctx, &iterations, candidate);
   }
-  Candidate Evaluated(Solution sol) { return Evaluate(std::move(sol), prep, moments, o, ctx); }
+  Candidate Evaluated(Solution sol, const QuadricStatistics* known = nullptr) {
+    return Evaluate(std::move(sol), prep, moments, o, ctx, known);
+  }
 
   Candidate Run(const Setup& setup, bool candidate = false) {
     return Evaluated(SolveSetup(setup, candidate));
@@ -257,7 +261,7 @@ struct Fitter {
                std::sqrt(std::max(cov(0, 0) + cov(1, 1) - 2.0 * cov(0, 1), 0.0))};
     }
     const Model model = Classify(b.head<2>(), sigma, o);
-    if (model == Model::kParaboloid) return Evaluated(sol);
+    if (model == Model::kParaboloid) return Evaluated(sol, &stats);
     Candidate refit = Run(RefitSetup(model, b, o.constrain_apex));
     if (!refit.valid && model != Model::kPlane) refit = Run(PlaneSetup());
     return refit;

@@ -47,49 +47,77 @@ struct Local {
 // Bracket: lambda = z - qz and |p - q| = |lambda| sqrt(1 + sum k_i^2 x_i^2) >= |lambda|, and
 // the minimum is at most the vertical distance |q - (a, zl(a))| = |g(0)|. So the root lies in
 // [-|g(0)|, 0) when g(0) > 0 (query above the surface) and in (0, |g(0)|] otherwise.
-// We solve (B) on that bracket (cut at the poles) by Newton's method safeguarded by bisection,
-// which converges from any start because g is monotone on the bracket.
+// We solve (B) on that bracket (cut at the poles) by Halley's method (Newton's where Halley's
+// correction is large) safeguarded by bisection, which converges from any start because g is
+// monotone on the bracket.
 
 template <int N>
 struct Curved {
-  Curved(const std::array<double, N>& k_in, const std::array<double, N>& a_in, double qz_in)
-      : k(k_in), a(a_in), qz(qz_in) {
-    for (int i = 0; i < N; ++i) pole[i] = -1.0 / k[i];
-  }
+  // `pole_in` = Poles(k_in), computed once per surface; the caller sets `a`.
+  Curved(const std::array<double, N>& k_in, const std::array<double, N>& pole_in, double qz_in)
+      : k(k_in), qz(qz_in), pole(pole_in) {}
   std::array<double, N> k;     // curvatures (1/m), nonzero
   std::array<double, N> a;     // the query's coordinates, >= 0 (m)
   double qz;                   // the query's height (m)
   std::array<double, N> pole;  // -1/k_i, where 1 + lambda k_i = 0
 };
 
-// g, g' and g'' of (B), (C) at lambda, skipping term `skip` (-1: none), and the distance in
-// lambda to the nearest pole.
+template <int N>
+inline std::array<double, N> Poles(const std::array<double, N>& k) {
+  std::array<double, N> pole;
+  for (int i = 0; i < N; ++i) pole[i] = -1.0 / k[i];
+  return pole;
+}
+
+// g and its first three derivatives at lambda, from (B) and (C) with s_i = 1 + lambda k_i:
+//   g'' = -3 sum_i k_i^3 a_i^2 / s_i^4,   g''' = 12 sum_i k_i^4 a_i^2 / s_i^5,
+// skipping term `skip` (-1: none), and the distance in lambda to the nearest pole.
 struct GValues {
   double g;
   double dg;
   double d2g;
+  double d3g;
   double pole_distance;
 };
 
+// `inv_s[i]` = 1 / s_i.
 template <int N>
-inline GValues EvaluateG(const Curved<N>& c, double lambda, int skip) {
+inline GValues EvaluateGFrom(const Curved<N>& c, double lambda, int skip,
+                             const std::array<double, N>& inv_s) {
   double sum = 0.0;
   double dsum = 0.0;
   double d2sum = 0.0;
+  double d3sum = 0.0;
   double pole_distance = std::numeric_limits<double>::infinity();
   for (int i = 0; i < N; ++i) {
     if (i == skip) continue;
-    const double s = 1.0 + lambda * c.k[i];
-    const double inv = 1.0 / s;
+    const double inv = inv_s[i];
     const double x = c.a[i] * inv;
     const double kx = c.k[i] * x;
-    const double t = kx * kx * inv;  // k^2 a^2 / s^3
-    sum += kx * x;                   // k a^2 / s^2
+    const double t = kx * kx * inv;      // k^2 a^2 / s^3
+    const double t2 = t * c.k[i] * inv;  // k^3 a^2 / s^4
+    sum += kx * x;                       // k a^2 / s^2
     dsum += t;
-    d2sum += t * c.k[i] * inv;  // k^3 a^2 / s^4
+    d2sum += t2;
+    d3sum += t2 * c.k[i] * inv;  // k^4 a^2 / s^5
     pole_distance = std::min(pole_distance, std::abs(lambda - c.pole[i]));
   }
-  return {c.qz + lambda - 0.5 * sum, 1.0 + dsum, -3.0 * d2sum, pole_distance};
+  return {c.qz + lambda - 0.5 * sum, 1.0 + dsum, -3.0 * d2sum, 12.0 * d3sum, pole_distance};
+}
+
+template <int N>
+inline GValues EvaluateG(const Curved<N>& c, double lambda, int skip) {
+  std::array<double, N> inv_s;
+  for (int i = 0; i < N; ++i) inv_s[i] = i == skip ? 0.0 : 1.0 / (1.0 + lambda * c.k[i]);
+  return EvaluateGFrom<N>(c, lambda, skip, inv_s);
+}
+
+// At lambda = 0 every s_i is exactly 1: the same values as EvaluateG, without the divisions.
+template <int N>
+inline GValues EvaluateGAtZero(const Curved<N>& c) {
+  std::array<double, N> ones;
+  ones.fill(1.0);
+  return EvaluateGFrom<N>(c, 0.0, -1, ones);
 }
 
 template <int N>
@@ -192,9 +220,10 @@ void Refine(const Curved<N>& c, double lambda, int worst, std::array<double, N>*
 // The curved coordinates x_i >= 0 of the closest point to (a, qz) (a_i >= 0).
 template <int N>
 std::array<double, N> SolveCurved(const Curved<N>& c) {
-  std::array<double, N> x = c.a;
+  // (x is a fresh array on each path: copying c.a wholesale stalls on store forwarding, as its
+  // entries were just stored one by one.)
   const double g0 = c.qz - Height<N>(c.k, c.a);
-  if (g0 == 0.0) return x;  // the query is on the surface
+  if (g0 == 0.0) return c.a;  // the query is on the surface
 
   // The bracket [lo, hi] of the root; an endpoint at a pole is open (never evaluated).
   const double h = std::abs(g0);
@@ -226,6 +255,7 @@ std::array<double, N> SolveCurved(const Curved<N>& c) {
     const double lp = g0 > 0.0 ? lo : hi;
     const double gp = EvaluateG<N>(c, lp, pole).g;
     if ((g0 > 0.0 && gp >= 0.0) || (g0 < 0.0 && gp <= 0.0)) {
+      std::array<double, N> x = c.a;
       for (int j = 0; j < N; ++j) {
         if (j != pole) x[j] = c.a[j] / (1.0 + lp * c.k[j]);
       }
@@ -235,32 +265,46 @@ std::array<double, N> SolveCurved(const Curved<N>& c) {
     // Otherwise g changes sign strictly inside; the pole stays open (its term is 0/0 there).
   }
 
-  // Safeguarded Newton from lambda = 0 (whose first step is the first-order projection of q onto
-  // the surface), bisecting whenever a step leaves the bracket or does not halve the last one.
+  // Safeguarded Halley (or Newton) iteration from lambda = 0 (whose first Newton step is the
+  // first-order projection of q onto the surface), bisecting whenever a step leaves the bracket
+  // or does not halve the last one. With r = g g'' / (2 g'^2), Halley's step is the Newton step
+  // g / g' divided by 1 - r; it is taken while |r| <= 1/2 (then it is 2/3 to 2 Newton steps),
+  // else the Newton step.
   double lambda = 0.0;
-  GValues v = EvaluateG<N>(c, 0.0, -1);
-  double step_old = std::numeric_limits<double>::infinity();  // accept the first Newton step
+  GValues v = EvaluateGAtZero<N>(c);
+  double step_old = std::numeric_limits<double>::infinity();  // accept the first step
   double step = step_old;
   for (int iteration = 0; iteration < 200; ++iteration) {
-    double next = lambda - v.g / v.dg;
+    // |r| <= 1/2 and the step 2 g g' / (2 g'^2 - g g''), written without dividing by g'.
+    const double dg2 = v.dg * v.dg;
+    const bool halley = dg2 <= std::numeric_limits<double>::max() && std::abs(v.g * v.d2g) <= dg2;
+    const double delta = halley ? 2.0 * v.g * v.dg / (2.0 * dg2 - v.g * v.d2g) : v.g / v.dg;
+    double next = lambda - delta;
     const bool inside =
         (next > lo || (next == lo && !lo_open)) && (next < hi || (next == hi && !hi_open));
-    const bool newton = inside && std::abs(2.0 * v.g) <= std::abs(step_old * v.dg);
+    const bool local = inside && std::abs(2.0 * delta) <= std::abs(step_old);
     step_old = step;
-    if (newton) {
-      step = lambda - next;
+    if (local) {
+      step = delta;
     } else {
       step = 0.5 * (hi - lo);
       next = lo + step;
     }
     if (next == lambda) break;
-    // Newton's error after this step is about |g''/(2 g')| step^2 while the step is small
-    // against the distance to the nearest pole (where g'' changes fast): stop when that is
-    // below rounding, without another evaluation.
-    if (newton && std::abs(step) <= 1e-3 * v.pole_distance &&
-        0.5 * std::abs(v.d2g / v.dg) * step * step <= kEps * std::abs(next)) {
-      lambda = next;
-      break;
+    // While the step is small against the distance to the nearest pole (where the derivatives
+    // change fast), the error after a Newton step is about |c2| step^2 and after a Halley step
+    // |c3 - c2^2| |step|^3 <= (|c3| + c2^2) |step|^3, with c_j = g^(j) / (j! g'): stop when
+    // that is below rounding, without another evaluation.
+    // (Both sides are multiplied by g'^2 > 0, here and above.)
+    if (local && std::abs(step) <= 1e-3 * v.pole_distance) {
+      const double step2 = step * step;
+      const double error =
+          halley ? (std::abs(v.d3g) * v.dg / 6.0 + 0.25 * v.d2g * v.d2g) * std::abs(step) * step2
+                 : 0.5 * std::abs(v.d2g) * v.dg * step2;
+      if (error <= kEps * std::abs(next) * dg2) {
+        lambda = next;
+        break;
+      }
     }
     lambda = next;
     v = EvaluateG<N>(c, lambda, -1);
@@ -278,6 +322,7 @@ std::array<double, N> SolveCurved(const Curved<N>& c) {
     }
   }
 
+  std::array<double, N> x;
   for (int i = 0; i < N; ++i) x[i] = c.a[i] / (1.0 + lambda * c.k[i]);
   int worst = -1;
   double worst_s = 1e-3;
@@ -288,12 +333,19 @@ std::array<double, N> SolveCurved(const Curved<N>& c) {
       worst = i;
     }
   }
-  if (worst >= 0) Refine<N>(c, lambda, worst, &x);
-  return x;
+  if (worst < 0) return x;
+  std::array<double, N> refined = x;
+  Refine<N>(c, lambda, worst, &refined);
+  return refined;
 }
 
+// Written with scalars (the same arithmetic as (q - p).norm()): vector code here reloads values
+// just stored one by one, which stalls on store forwarding.
 inline Local Finish(const Eigen::Vector3d& q, const Eigen::Vector3d& p, double side) {
-  const double d = (q - p).norm();
+  const double dx = q.x() - p.x();
+  const double dy = q.y() - p.y();
+  const double dz = q.z() - p.z();
+  const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
   return {p, d, side >= 0.0 ? d : -d};
 }
 
@@ -301,9 +353,12 @@ Local ClosestPlane(const Eigen::Vector3d& q) {
   return {Eigen::Vector3d(q.x(), q.y(), 0.0), std::abs(q.z()), q.z()};
 }
 
-// Elliptic and hyperbolic paraboloids: both curvatures nonzero and distinct.
-Local ClosestTwoCurvatures(const Eigen::Vector2d& k, const Eigen::Vector3d& q) {
-  const Curved<2> c({k.x(), k.y()}, {std::abs(q.x()), std::abs(q.y())}, q.z());
+// Elliptic and hyperbolic paraboloids: both curvatures nonzero and distinct; pole = Poles(k).
+Local ClosestTwoCurvatures(const std::array<double, 2>& k, const std::array<double, 2>& pole,
+                           const Eigen::Vector3d& q) {
+  Curved<2> c(k, pole, q.z());
+  c.a[0] = std::abs(q.x());
+  c.a[1] = std::abs(q.y());
   const std::array<double, 2> x = SolveCurved<2>(c);
   const Eigen::Vector3d p(std::copysign(x[0], q.x()), std::copysign(x[1], q.y()),
                           Height<2>(c.k, x));
@@ -313,7 +368,8 @@ Local ClosestTwoCurvatures(const Eigen::Vector2d& k, const Eigen::Vector3d& q) {
 // Cylindric paraboloid: one curvature zero, the other coordinate is a straight line.
 Local ClosestCylindricParaboloid(const Eigen::Vector2d& k, const Eigen::Vector3d& q) {
   const int i = k.x() != 0.0 ? 0 : 1;
-  const Curved<1> c({k[i]}, {std::abs(q[i])}, q.z());
+  Curved<1> c({k[i]}, Poles<1>({k[i]}), q.z());
+  c.a[0] = std::abs(q[i]);
   const std::array<double, 1> x = SolveCurved<1>(c);
   Eigen::Vector3d p(q.x(), q.y(), Height<1>(c.k, x));
   p[i] = std::copysign(x[0], q[i]);
@@ -325,7 +381,8 @@ Local ClosestCylindricParaboloid(const Eigen::Vector2d& k, const Eigen::Vector3d
 // the centre of curvature every direction is a minimiser; we take +x.
 Local ClosestCircularParaboloid(double k, const Eigen::Vector3d& q) {
   const double r = std::sqrt(q.x() * q.x() + q.y() * q.y());
-  const Curved<1> c({k}, {r}, q.z());
+  Curved<1> c({k}, Poles<1>({k}), q.z());
+  c.a[0] = r;
   const std::array<double, 1> rho = SolveCurved<1>(c);
   const Eigen::Vector2d dir =
       r > 0.0 ? Eigen::Vector2d(q.x() / r, q.y() / r) : Eigen::Vector2d(1.0, 0.0);
@@ -392,17 +449,21 @@ Local ClosestCylinder(double k, const Eigen::Vector3d& q) {
 // ---------------------------------------------------------------------------------------------
 
 // Calls f(kernel) with the closest-point kernel (k, q_L) -> Local of the surface type, so that
-// a loop inside f is compiled once per type with the kernel inlined.
+// a loop inside f is compiled once per type with the kernel inlined. `k` must be the k that
+// the kernel is called with (what depends on it alone is computed here, once).
 template <typename F>
-decltype(auto) WithKernel(SurfaceType surface, F&& f) {
+decltype(auto) WithKernel(SurfaceType surface, const Eigen::Vector2d& k, F&& f) {
   switch (surface) {
     case SurfaceType::kPlane:
       return f([](const Eigen::Vector2d&, const Eigen::Vector3d& q) { return ClosestPlane(q); });
     case SurfaceType::kEllipticParaboloid:
-    case SurfaceType::kHyperbolicParaboloid:
-      return f([](const Eigen::Vector2d& k, const Eigen::Vector3d& q) {
-        return ClosestTwoCurvatures(k, q);
+    case SurfaceType::kHyperbolicParaboloid: {
+      const std::array<double, 2> k2 = {k.x(), k.y()};
+      const std::array<double, 2> pole = Poles<2>(k2);
+      return f([k2, pole](const Eigen::Vector2d&, const Eigen::Vector3d& q) {
+        return ClosestTwoCurvatures(k2, pole, q);
       });
+    }
     case SurfaceType::kCylindricParaboloid:
       return f([](const Eigen::Vector2d& k, const Eigen::Vector3d& q) {
         return ClosestCylindricParaboloid(k, q);
@@ -423,7 +484,7 @@ decltype(auto) WithKernel(SurfaceType surface, F&& f) {
 }
 
 Local Closest(SurfaceType surface, const Eigen::Vector2d& k, const Eigen::Vector3d& q_L) {
-  return WithKernel(surface, [&](auto kernel) { return kernel(k, q_L); });
+  return WithKernel(surface, k, [&](auto kernel) { return kernel(k, q_L); });
 }
 
 std::string VectorText(const Eigen::Vector3d& v) {
@@ -486,7 +547,7 @@ void ForEachLocal(const Patch& patch, std::span<const Point> q_W, F&& f) {
   const Eigen::Matrix3d R_LW = patch.pose().R().transpose();
   const Eigen::Vector3d t_WL = patch.pose().t();
   const Eigen::Vector2d k = patch.k();
-  WithKernel(patch.surface(), [&](auto kernel) {
+  WithKernel(patch.surface(), k, [&](auto kernel) {
     for (std::size_t i = 0; i < q_W.size(); ++i) {
       const Eigen::Vector3d p_W = q_W[i].template cast<double>();
       if (!p_W.allFinite()) {
