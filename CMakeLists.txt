@@ -21,6 +21,7 @@ find_package(nanoflann REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
 # The HTML viewer inlines three.js: the npm package three@0.147.0 (the last release that ships the
 # classic build/three.min.js together with examples/js/controls/OrbitControls.js).
@@ -51,7 +52,7 @@ target_include_directories(foothold
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(foothold PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-                               PRIVATE nanoflann::nanoflann PNG::PNG Threads::Threads)
+                               PRIVATE nanoflann::nanoflann PNG::PNG Threads::Threads yaml-cpp)
 target_compile_definitions(foothold PRIVATE FOOTHOLD_VERSION="${PROJECT_VERSION}")
 
 if(FOOTHOLD_BUILD_CLI)

@@ -80,6 +80,13 @@ bool PatchMap::Insert(MapPatch patch) {
   return true;
 }
 
+std::optional<std::size_t> PatchMap::Find(const Eigen::Vector3d& p_W) const {
+  RequireValue(p_W.allFinite(), "p_W", VectorToJson(p_W).dump(), "must be finite");
+  const auto it = cells_.find(CellKey(p_W));
+  if (it == cells_.end()) return std::nullopt;
+  return it->second;
+}
+
 std::vector<std::size_t> PatchMap::Candidates(const Eigen::Vector2d& lo_G,
                                               const Eigen::Vector2d& hi_G) const {
   std::vector<std::size_t> out;

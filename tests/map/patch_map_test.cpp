@@ -1,6 +1,9 @@
 #include "foothold/map/patch_map.h"
 
+#include <cmath>
+#include <optional>
 #include <random>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 #include <Eigen/Geometry>
@@ -49,6 +52,17 @@ TEST(PatchMap, CellKeepsTheHighestScoreAndTheFirstOnTies) {
   ASSERT_EQ(map.patches().size(), 2u);
   EXPECT_EQ(map.patches()[0].score, 0.9);
   EXPECT_EQ(map.patches()[0].p_W.z(), 2.0);
+}
+
+TEST(PatchMap, FindGivesTheFootholdOfACell) {
+  PatchMap map(Eigen::Vector3d::UnitZ(), 0.5);
+  EXPECT_FALSE(map.Find({0.1, 0.1, 0}).has_value());
+  map.Insert(MakeFoothold({0.1, 0.1, 0}, 0.5, Eigen::Vector3d::UnitX()));
+  map.Insert(MakeFoothold({0.7, 0.1, 0}, 0.5, Eigen::Vector3d::UnitX()));
+  EXPECT_EQ(map.Find({0.4, 0.4, 3}), std::optional<std::size_t>(0));
+  EXPECT_EQ(map.Find({0.6, 0.0, 0}), std::optional<std::size_t>(1));
+  EXPECT_FALSE(map.Find({-0.1, 0.1, 0}).has_value());
+  EXPECT_THROW(map.Find({std::nan(""), 0, 0}), std::invalid_argument);
 }
 
 TEST(PatchMap, QueriesMatchBruteForce) {

@@ -50,6 +50,10 @@ class PatchMap {
   /// whether it was kept. @throws std::invalid_argument if p_W or score is not finite.
   bool Insert(MapPatch patch);
 
+  /// The index of the foothold in p_W's cell, if the cell holds one.
+  /// @throws std::invalid_argument if p_W is not finite.
+  std::optional<std::size_t> Find(const Eigen::Vector3d& p_W) const;
+
   /// Indices of the footholds whose ground coordinates lie in the box [lo_G, hi_G] (m), sorted.
   std::vector<std::size_t> InRegion(const Eigen::Vector2d& lo_G, const Eigen::Vector2d& hi_G) const;
 

@@ -1,0 +1,115 @@
+// Options of the foothold pipeline (pipeline.h): where to seed, how to fit, which way is up, how
+// to place the foot and how to rank and index the footholds. Every field is also a key of the
+// YAML config (config.h, docs/pipeline.md), named with its unit.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "foothold/contact/contact_analysis.h"
+#include "foothold/fitting/fit_options.h"
+#include "foothold/pipeline/score.h"
+
+namespace foothold {
+
+/// How the pipeline picks its seeds when none are given.
+enum class SeedMethod {
+  /// Farthest-point sampling (SpreadSeeds, seeds.h) over at most
+  /// PipelineOptions::spread_candidates valid points taken at a regular stride.
+  kSpread,
+  /// Salient seeds (SalientSeeds, seeds.h: ICRA 2014's DoN and DoNG tests, gravity = -up).
+  kSalient,
+};
+
+/// "spread" or "salient".
+std::string_view ToString(SeedMethod method);
+/// @throws std::invalid_argument naming `field` for an unknown name.
+SeedMethod SeedMethodFromString(std::string_view name, std::string_view field = "seed_method");
+
+/// The pipeline's default FitOptions::max_points: neighborhoods are subsampled to at most this
+/// many points. Measured on the simulated scene (benchmarks/README.md, tests/pipeline): 256
+/// points change the residual of flat-ground patches by well under a millimetre and keep their
+/// type, at a third of the fit time of the full ~1500-point neighborhoods.
+inline constexpr int kDefaultPipelineMaxPoints = 256;
+
+/// FitOptions with the pipeline's defaults (max_points = kDefaultPipelineMaxPoints; the rest as
+/// FitOptions{}).
+FitOptions DefaultPipelineFitOptions();
+
+struct PipelineOptions {
+  // ---- Seeds ----
+
+  /// Given seed points (m, cloud frame W), each snapped to its nearest valid cloud point
+  /// (SnapToCloud). When not empty, seed_count and seed_method are ignored.
+  std::vector<Eigen::Vector3d> seed_points_W;
+  /// How many seeds to pick without given points, >= 0.
+  std::size_t seed_count = 100;
+  SeedMethod seed_method = SeedMethod::kSpread;
+  /// kSpread: the farthest-point sampling runs over at most this many valid points (every s-th
+  /// valid point, s = ceil(valid / spread_candidates)), >= 1. Its cost is seed_count x this, so
+  /// the default 20000 keeps 300 seeds on a 640 x 480 frame at a few milliseconds while the
+  /// candidates are still a few millimetres apart.
+  std::size_t spread_candidates = 20000;
+  /// kSalient: radius (m) of the large normal neighborhood (SalientSeedOptions), > 0.
+  double salient_normal_radius_m = 0.11;
+  /// Seed of the random choices (the first spread seed, the salient candidates' order).
+  std::uint64_t random_seed = 0;
+
+  // ---- Neighborhoods and fits ----
+
+  /// The neighborhood radius r (m), >= 0; 0: NeighborhoodRadiusForFootprint(foot's footprint
+  /// radius), 1.1 times it (0.123 m for a 0.20 x 0.10 m sole).
+  double radius_m = 0.0;
+  /// The fit and its validation (fit_options.h). Its viewpoint_W is replaced by `viewpoint_W`
+  /// below, or by the cloud's sensor origin.
+  FitOptions fit = DefaultPipelineFitOptions();
+  /// The sensor position (m, W) that patch normals point to. Absent: the cloud's sensor_origin
+  /// (its VIEWPOINT; the origin when the file has none, right for camera-frame clouds).
+  std::optional<Eigen::Vector3d> viewpoint_W;
+
+  // ---- Gravity and slope ----
+
+  /// Up in the cloud frame (gravity's opposite; any length > 0, normalized). Default +z: a
+  /// world-frame cloud such as `foothold scene`'s. A camera-frame cloud (x right, y down, z
+  /// forward) held level needs (0, -1, 0).
+  Eigen::Vector3d up_W = Eigen::Vector3d::UnitZ();
+  /// A patch whose normal is more than this (degrees) from up is too steep to stand on, in
+  /// (0, 90]. 35 degrees: ICRA 2014's DoNG threshold n . (-g) >= 0.8195 = cos 35 deg.
+  double max_slope_deg = 35.0;
+
+  // ---- Contact ----
+
+  /// The preferred heading of the foot's x axis (W): the contact takes the valid yaw nearest
+  /// it. Absent: the patch's x axis.
+  std::optional<Eigen::Vector3d> heading_W;
+  /// The contact tolerance (m, ContactQuery), > 0.
+  double contact_tolerance_m = kDefaultContactTolerance_m;
+  /// The positive residual's risk threshold (m, ContactQuery), >= 0.
+  double residual_threshold_m = kDefaultPositiveResidualThreshold_m;
+  /// The positive residual counts the cloud points within this distance (m) of the sole plane,
+  /// above or below, > 0: the points in the ball of radius sqrt(R^2 + h^2) about the sole
+  /// centre (R the footprint radius), which holds every footprint point at most h from the sole.
+  double residual_reach_m = 0.10;
+
+  // ---- Score and map ----
+
+  ScoreOptions score;
+  /// Side of the map's ground cells (m), >= 0; 0: the neighborhood radius (so a cell holds the
+  /// best of the footholds about one patch radius apart).
+  double cell_size_m = 0.0;
+
+  // ---- Execution ----
+
+  /// Worker threads, >= 0; 0: all cores. The result does not depend on it (bit for bit).
+  int threads = 1;
+
+  /// @throws std::invalid_argument naming the option, its value and the rule it breaks.
+  void Validate() const;
+};
+
+}  // namespace foothold
