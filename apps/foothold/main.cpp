@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   foothold::cli::RegisterFit(app);
   foothold::cli::RegisterContact(app);
   foothold::cli::RegisterScene(app);
+  foothold::cli::RegisterRun(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,227 @@
+// foothold run CLOUD --foot rect:LxW|sphere:R [--seeds N | --seed X,Y,Z ...] [--radius R]
+//                    [--up X,Y,Z] [--heading X,Y,Z] [--max-slope DEG] [--config FILE]
+//                    [--out map.json] [--view map.html] [--png map.png] ...
+// The whole pipeline (pipeline/pipeline.h) on one cloud: the patch map as JSON (map_file.h),
+// and optionally the HTML view and the PNG picture of it.
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cloud_input.h"
+#include "commands.h"
+#include "foothold/common/error.h"
+#include "foothold/contact/foot_factory.h"
+#include "foothold/pipeline/config.h"
+#include "foothold/pipeline/map_file.h"
+#include "foothold/pipeline/pipeline.h"
+#include "foothold/view/html_view.h"
+#include "foothold/view/png_view.h"
+
+namespace foothold::cli {
+namespace {
+
+struct RunArgs {
+  CloudInput cloud;
+  std::string foot;
+  std::vector<std::string> seeds;  ///< "x,y,z" each
+  std::size_t seed_count = 0;
+  std::string seed_method;
+  std::uint64_t random_seed = 0;
+  double radius = 0.0;
+  std::vector<double> up;
+  std::vector<double> heading;
+  std::vector<double> viewpoint;
+  double max_slope = 0.0;
+  double cell_size = 0.0;
+  std::string config;
+  std::string out;
+  std::string view;
+  std::string png;
+  std::vector<int> png_size = {1280, 960};
+  int threads = 0;
+  bool quiet = false;
+  // The options that were given (flags override the config).
+  CLI::Option* seed_count_option = nullptr;
+  CLI::Option* seed_method_option = nullptr;
+  CLI::Option* random_seed_option = nullptr;
+  CLI::Option* radius_option = nullptr;
+  CLI::Option* max_slope_option = nullptr;
+  CLI::Option* cell_size_option = nullptr;
+  CLI::Option* threads_option = nullptr;
+};
+
+Eigen::Vector3d ToVector(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
+
+// A one-line progress bar on stderr, redrawn when its percentage changes.
+class ProgressBar {
+ public:
+  void Update(std::string_view stage, std::size_t done, std::size_t total) {
+    const int percent = total == 0 ? 100 : static_cast<int>(100 * done / total);
+    if (stage == stage_ && percent == percent_) return;
+    stage_ = std::string(stage);
+    percent_ = percent;
+    constexpr int kWidth = 30;
+    const int filled = percent * kWidth / 100;
+    std::fprintf(stderr, "\r%-8s [%s%s] %3d%% (%zu/%zu)", stage_.c_str(),
+                 std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                 std::string(static_cast<std::size_t>(kWidth - filled), ' ').c_str(), percent, done,
+                 total);
+    std::fflush(stderr);
+  }
+  void Finish() {
+    if (percent_ >= 0) std::fprintf(stderr, "\r\033[K");
+  }
+
+ private:
+  std::string stage_;
+  int percent_ = -1;
+};
+
+// The options: the defaults, then the config file, then the flags that were given.
+PipelineConfig Options(const RunArgs& args) {
+  PipelineConfig config;
+  config.options.threads = 0;  // the CLI uses every core unless told otherwise
+  if (!args.config.empty()) config = ReadPipelineConfig(args.config, config.options);
+  PipelineOptions& o = config.options;
+  if (!args.foot.empty()) config.foot = args.foot;
+  if (!config.foot.has_value()) {
+    throw CLI::RequiredError("--foot (or \"foot\" in the --config file)");
+  }
+  if (!args.seeds.empty()) {
+    o.seed_points_W.clear();
+    for (const std::string& text : args.seeds)
+      o.seed_points_W.push_back(ParseVector3(text, "--seed"));
+  }
+  if (args.seed_count_option->count() > 0) {
+    o.seed_count = args.seed_count;
+    o.seed_points_W.clear();
+  }
+  if (args.seed_method_option->count() > 0) {
+    o.seed_method = SeedMethodFromString(args.seed_method, "--seed-method");
+  }
+  if (args.random_seed_option->count() > 0) o.random_seed = args.random_seed;
+  if (args.radius_option->count() > 0) o.radius_m = args.radius;
+  if (!args.up.empty()) o.up_W = ToVector(args.up);
+  if (!args.heading.empty()) o.heading_W = ToVector(args.heading);
+  if (!args.viewpoint.empty()) o.viewpoint_W = ToVector(args.viewpoint);
+  if (args.max_slope_option->count() > 0) o.max_slope_deg = args.max_slope;
+  if (args.cell_size_option->count() > 0) o.cell_size_m = args.cell_size;
+  if (args.threads_option->count() > 0) o.threads = args.threads;
+  o.Validate();
+  return config;
+}
+
+void WriteText(const std::string& path, const std::string& text) {
+  std::ofstream file(path, std::ios::binary | std::ios::trunc);
+  file << text;
+  if (!file.flush()) throw std::runtime_error(path + ": cannot be written");
+}
+
+// Runs the pipeline and writes its outputs; returns whether the map holds any foothold.
+bool RunRun(const RunArgs& args) {
+  const PipelineConfig config = Options(args);
+  const std::unique_ptr<Foot> foot = ParseFoot(*config.foot);
+  const PointCloud cloud = ReadCloudInput(args.cloud);
+
+  ProgressBar bar;
+  PipelineProgress progress;
+  if (!args.quiet && isatty(STDERR_FILENO) == 1) {
+    progress = [&bar](std::string_view stage, std::size_t done, std::size_t total) {
+      bar.Update(stage, done, total);
+    };
+  }
+  const PipelineResult result = RunPipeline(cloud, *foot, config.options, progress);
+  bar.Finish();
+
+  const nlohmann::json map = MapFileToJson(result, *foot);
+  const std::string text = map.dump(2) + "\n";
+  if (args.out.empty()) {
+    std::cout << text;
+  } else {
+    WriteText(args.out, text);
+  }
+  if (!args.view.empty()) WriteHtmlView(args.view, cloud, map);
+  if (!args.png.empty()) WritePngView(args.png, cloud, map, args.png_size[0], args.png_size[1]);
+
+  if (!args.quiet) {
+    const PipelineTimings& t = result.timings;
+    std::fprintf(stderr,
+                 "run: %zu seeds, %zu footholds in the map (%d found); %.1f ms (index %.1f, "
+                 "seeds %.1f, fit %.1f, contact %.1f, map %.1f)\n",
+                 result.seeds.size(), result.map.patches().size(),
+                 map["outcomes"]["foothold"].get<int>(), 1e3 * t.total_s, 1e3 * t.index_s,
+                 1e3 * t.seeds_s, 1e3 * t.fit_s, 1e3 * t.contact_s, 1e3 * t.map_s);
+  }
+  return !result.map.patches().empty();
+}
+
+}  // namespace
+
+void RegisterRun(CLI::App& app) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "run",
+      "The whole pipeline on a cloud: seeds, neighborhoods, fitted and validated patches, the "
+      "foot's contact on each with its positive residual, scores, and the patch map as JSON "
+      "(docs/pipeline.md); optionally an HTML view and a PNG picture of it");
+  AddCloudInput(cmd, &args->cloud);
+  cmd->add_option("--foot", args->foot, "The foot: rect:LxW or sphere:R (m)");
+  CLI::Option* seed = cmd->add_option(
+      "--seed", args->seeds,
+      "A seed point x,y,z (m, cloud frame), snapped to the nearest cloud point; repeat for more");
+  args->seed_count_option =
+      cmd->add_option("--seeds", args->seed_count, "How many seeds to pick (default 100)")
+          ->excludes(seed);
+  args->seed_method_option =
+      cmd->add_option("--seed-method", args->seed_method, "How to pick them (default spread)")
+          ->check(CLI::IsMember({"spread", "salient"}));
+  args->random_seed_option = cmd->add_option(
+      "--random-seed", args->random_seed, "Seed of the random choices (default 0; deterministic)");
+  args->radius_option = cmd->add_option("--radius", args->radius,
+                                        "Neighborhood radius (m); default 1.1x the foot's "
+                                        "footprint radius (0.123 m for rect:0.20x0.10)")
+                            ->check(CLI::PositiveNumber);
+  AddVector3Option(cmd, "--up", &args->up,
+                   "Up (gravity's opposite) in the cloud frame; default 0,0,1 (world frame). A "
+                   "level camera-frame cloud (y down) needs 0,-1,0");
+  AddVector3Option(cmd, "--heading", &args->heading,
+                   "Preferred heading of the foot's x axis (cloud frame); default each patch's x");
+  AddVector3Option(cmd, "--viewpoint", &args->viewpoint,
+                   "Sensor position x,y,z (m): patch normals point to its side; default the "
+                   "cloud's VIEWPOINT (the origin when it has none)");
+  args->max_slope_option =
+      cmd->add_option("--max-slope", args->max_slope,
+                      "Steepest patch to stand on (degrees from up; default 35)")
+          ->check(CLI::Range(0.0, 90.0));
+  args->cell_size_option = cmd->add_option("--cell-size", args->cell_size,
+                                           "Map cell side (m); default the neighborhood radius");
+  cmd->add_option("--config", args->config,
+                  "YAML config with any pipeline option (config/default.yaml lists them); the "
+                  "flags override it");
+  cmd->add_option("--out", args->out, "Map file to write (default: stdout)");
+  cmd->add_option("--view", args->view, "Also write a self-contained HTML view of the map");
+  cmd->add_option("--png", args->png, "Also write a PNG picture of the map");
+  cmd->add_option("--png-size", args->png_size, "The picture's size in pixels: W,H")
+      ->delimiter(',')
+      ->expected(2)
+      ->default_str("1280,960");
+  args->threads_option =
+      cmd->add_option("--threads", args->threads,
+                      "Worker threads (default 0: all cores); the output does not depend on it")
+          ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--quiet", args->quiet, "No progress bar and no summary on stderr");
+  // RunRun's result says whether any foothold was found (exit code kNoFoothold otherwise, once
+  // main() passes a callback's exit code through).
+  cmd->callback([args] { RunRun(*args); });
+}
+
+}  // namespace foothold::cli
