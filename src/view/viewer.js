@@ -256,20 +256,27 @@
     document.getElementById('foothold-panel-title').textContent = 'Patch ' + index;
     table.textContent = '';
     // The shape first, the contact last, everything else in between.
-    const first = ['surface', 'boundary', 'k', 'd', 'r', 't'];
+    const first = ['score', 'surface', 'boundary', 'k', 'd', 'r', 't'];
     const keys = first.filter(function (k) { return k in patch; }).concat(
         Object.keys(patch).filter(function (k) { return first.indexOf(k) < 0 && k !== 'contact'; }),
         'contact' in patch ? ['contact'] : []);
-    keys.forEach(function (key) {
+    const addRow = function (key, v) {
       const row = document.createElement('tr');
       const name = document.createElement('th');
       const value = document.createElement('td');
       name.textContent = key;
-      value.textContent = formatValue(key, patch[key]);
+      value.textContent = formatValue(key, v);
       row.appendChild(name);
       row.appendChild(value);
       table.appendChild(row);
+    };
+    // The contact's headline numbers first (foothold run's map: docs/pipeline.md).
+    const contact = patch.contact !== null && typeof patch.contact === 'object' ? patch.contact : {};
+    [['contact type', contact.type], ['stable', contact.stable],
+     ['positive residual (m)', contact.positive_residual]].forEach(function (row) {
+      if (row[1] !== undefined && row[1] !== null) addRow(row[0], row[1]);
     });
+    keys.forEach(function (key) { addRow(key, patch[key]); });
     panel.style.display = 'block';
   }
 

@@ -1,0 +1,165 @@
+// The pipeline on real sensor clouds (../shared/data/real, SOURCES.md there), checked for what a
+// roboticist would expect: on a flat floor, planar patches with millimetre residuals and stable
+// full-sole contacts with positive residuals of a few millimetres; on rough or curved ground
+// (cinder blocks, a carpeted stair), curved patch types and partial contacts; the same map for
+// the same random seed and any thread count.
+//
+// Each cloud's up (gravity's opposite in its frame) and viewpoint: tilted-steps.pcd is z up with
+// the sensor at (0.248, 0.012, 1.806) (SOURCES.md); terrain_med.pcd is not gravity-aligned, its
+// up is the mean normal of its ground patches, (-0.174, 0.012, 0.985) (measured with this
+// pipeline at --max-slope 90), sensor at (-0.029, -0.007, 0.088); 0000_cloud.pcd is IMU-levelled
+// with +x down, so up = (-1, 0, 0); region_growing_rgb_tutorial.pcd is a camera-frame cloud (y
+// down, z forward) of a tilted camera whose floor normal is (0.066, -0.844, -0.532) (measured the
+// same way), viewpoint the camera (the origin).
+#include <algorithm>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "foothold/contact/foot_factory.h"
+#include "foothold/io/cloud_io.h"
+#include "foothold/pipeline/map_file.h"
+#include "foothold/pipeline/pipeline.h"
+#include "support/test_data.h"
+
+namespace foothold {
+namespace {
+
+struct Summary {
+  int footholds = 0;
+  int planes = 0;
+  int curved = 0;
+  int partial = 0;         ///< point or line contacts
+  int stable_surface = 0;  ///< of the planes: stable full-sole contacts
+  std::vector<double> plane_residuals_m;
+  std::vector<double> plane_positive_residuals_m;
+};
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// The footholds of the map that `keep` accepts.
+template <typename Keep>
+Summary Summarize(const PipelineResult& result, Keep keep) {
+  Summary s;
+  for (const SeedResult& seed : result.seeds) {
+    if (!seed.map_index.has_value() || !keep(seed)) continue;
+    ++s.footholds;
+    const Contact& contact = *seed.contact->contact;
+    if (contact.set.type != ContactType::kSurface) ++s.partial;
+    if (seed.fit.fit.patch->surface() != SurfaceType::kPlane) {
+      ++s.curved;
+      continue;
+    }
+    ++s.planes;
+    s.stable_surface += contact.stable && contact.set.type == ContactType::kSurface;
+    s.plane_residuals_m.push_back(seed.fit.fit.rms_distance_m);
+    s.plane_positive_residuals_m.push_back(contact.residual->rms_m);
+  }
+  std::cout << s.footholds << " footholds: " << s.planes << " planes (median residual "
+            << 1e3 * Median(s.plane_residuals_m) << " mm, median positive residual "
+            << 1e3 * Median(s.plane_positive_residuals_m) << " mm, " << s.stable_surface
+            << " stable full-sole contacts), " << s.curved << " curved, " << s.partial
+            << " partial contacts\n";
+  return s;
+}
+
+PipelineResult RunOn(const std::filesystem::path& path, const PipelineOptions& options) {
+  const std::unique_ptr<Foot> foot = ParseFoot("rect:0.20x0.10");
+  return RunPipeline(ReadCloud(path), *foot, options);
+}
+
+void ExpectFlatFloor(const Summary& s) {
+  EXPECT_GE(s.footholds, 10);
+  EXPECT_GE(s.planes, 0.6 * s.footholds);
+  EXPECT_EQ(s.stable_surface, s.planes);
+  EXPECT_LT(Median(s.plane_residuals_m), 0.006);
+  const double pr = Median(s.plane_positive_residuals_m);
+  EXPECT_GT(pr, 0.0005);
+  EXPECT_LT(pr, 0.008);
+}
+
+TEST(PipelineReal, TiltedStepsFloorIsPlanarWithFullSoleContacts) {
+  FOOTHOLD_REAL_DATA_FILE(path, "tilted-steps.pcd");
+  PipelineOptions options;
+  options.seed_count = 200;
+  options.viewpoint_W = Eigen::Vector3d(0.248, 0.012, 1.806);
+  options.threads = 0;
+  const PipelineResult result = RunOn(path, options);
+  // The floor: z ~ -0.02 m, level.
+  const Summary floor = Summarize(result, [](const SeedResult& s) {
+    return std::abs(s.contact->contact->X_WS.t().z() + 0.02) < 0.03 &&
+           s.slope_rad < 3.0 * M_PI / 180.0;
+  });
+  ExpectFlatFloor(floor);
+  EXPECT_GE(floor.planes, 0.9 * floor.footholds);
+}
+
+TEST(PipelineReal, CameraFrameFloorIsPlanarWithFullSoleContacts) {
+  FOOTHOLD_REAL_DATA_FILE(path, "region_growing_rgb_tutorial.pcd");
+  PipelineOptions options;
+  options.seed_count = 200;
+  options.up_W = Eigen::Vector3d(0.066, -0.844, -0.532);
+  options.threads = 0;
+  const PipelineResult result = RunOn(path, options);
+  // The floor within 2.5 m of the camera (farther, the depth noise reaches centimetres).
+  const Summary floor = Summarize(result, [](const SeedResult& s) {
+    return s.slope_rad < 5.0 * M_PI / 180.0 && s.contact->contact->X_WS.t().norm() < 2.5;
+  });
+  ExpectFlatFloor(floor);
+  // With the default up (+z, for world-frame clouds) the floor is too steep everywhere.
+  PipelineOptions wrong = options;
+  wrong.up_W = Eigen::Vector3d::UnitZ();
+  EXPECT_LT(RunOn(path, wrong).map.patches().size(), result.map.patches().size() / 4);
+}
+
+TEST(PipelineReal, CinderBlocksGiveCurvedPatchesAndPartialContacts) {
+  FOOTHOLD_REAL_DATA_FILE(path, "terrain_med.pcd");
+  PipelineOptions options;
+  options.seed_count = 200;
+  options.up_W = Eigen::Vector3d(-0.174, 0.012, 0.985);
+  options.viewpoint_W = Eigen::Vector3d(-0.029, -0.007, 0.088);
+  options.threads = 0;
+  const Summary s = Summarize(RunOn(path, options), [](const SeedResult&) { return true; });
+  EXPECT_GE(s.footholds, 10);
+  EXPECT_GE(s.curved, 1);
+  EXPECT_GE(s.partial, 1);
+}
+
+TEST(PipelineReal, CarpetedStairGivesCurvedPatchesAndPartialContacts) {
+  FOOTHOLD_REAL_DATA_FILE(path, "0000_cloud.pcd");
+  PipelineOptions options;
+  options.seed_count = 200;
+  options.up_W = Eigen::Vector3d(-1.0, 0.0, 0.0);
+  options.threads = 0;
+  const Summary s = Summarize(RunOn(path, options), [](const SeedResult&) { return true; });
+  EXPECT_GE(s.footholds, 10);
+  EXPECT_GE(s.curved, s.footholds / 2);
+  EXPECT_GE(s.partial, s.footholds / 4);
+}
+
+TEST(PipelineReal, SameRandomSeedAndAnyThreadCountGiveTheSameMap) {
+  FOOTHOLD_REAL_DATA_FILE(path, "region_growing_rgb_tutorial.pcd");
+  const PointCloud cloud = ReadCloud(path);
+  const std::unique_ptr<Foot> foot = ParseFoot("rect:0.20x0.10");
+  PipelineOptions options;
+  options.seed_count = 80;
+  options.up_W = Eigen::Vector3d(0.066, -0.844, -0.532);
+  options.random_seed = 11;
+  options.threads = 1;
+  const std::string a = MapFileToJson(RunPipeline(cloud, *foot, options), *foot).dump();
+  options.threads = 0;
+  const std::string b = MapFileToJson(RunPipeline(cloud, *foot, options), *foot).dump();
+  EXPECT_EQ(a, b);
+  options.random_seed = 12;
+  EXPECT_NE(MapFileToJson(RunPipeline(cloud, *foot, options), *foot).dump(), a);
+}
+
+}  // namespace
+}  // namespace foothold
