@@ -9,7 +9,7 @@ seed_points_m: []             # given seeds [[x, y, z], ...], snapped to the clo
                               # empty, seed_count seeds are picked with seed_method
 seed_count: 100
 seed_method: spread           # spread (farthest-point sampling) or salient (ICRA 2014)
-spread_candidates: 20000      # spread: sampled among at most this many valid points
+spread_candidates: 5000       # spread: sampled among at most this many valid points
 salient_normal_radius_m: 0.11 # salient: the large normal neighborhood's radius
 random_seed: 0                # the random choices (deterministic for a fixed value)
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <mutex>
 #include <string>
 #include <utility>
@@ -20,9 +21,24 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double Seconds(Clock::time_point since) {
-  return std::chrono::duration<double>(Clock::now() - since).count();
-}
+// Wall-clock and processor time of a stage.
+class StageClock {
+ public:
+  StageClock() : wall_(Clock::now()), cpu_(std::clock()) {}
+  // Sets *wall_s and *cpu_s to the time since construction (or the last Stop), and restarts.
+  void Stop(double* wall_s, double* cpu_s) {
+    const Clock::time_point wall = Clock::now();
+    const std::clock_t cpu = std::clock();
+    *wall_s = std::chrono::duration<double>(wall - wall_).count();
+    *cpu_s = static_cast<double>(cpu - cpu_) / CLOCKS_PER_SEC;
+    wall_ = wall;
+    cpu_ = cpu;
+  }
+
+ private:
+  Clock::time_point wall_;
+  std::clock_t cpu_;
+};
 
 // Serializes progress reports from the worker threads.
 class ProgressReporter {
@@ -88,6 +104,30 @@ std::vector<Eigen::Vector3d> PickSeeds(const PointCloud& cloud, const Neighborho
     seeds_W.push_back(cloud.points[i].cast<double>());
   }
   return seeds_W;
+}
+
+// Stage 3 for one seed: the neighborhood N(seed, r), subsampled to at most max_points points
+// (every floor(i n / max_points)-th in index order, the rule of FitOptions::max_points), and the
+// patch fitted and validated on them. Unlike FitAtSeeds, which fits on the subsample but bounds
+// and validates on every point, the whole FitPatch sees the subsample: the exact residual and
+// coverage are linear in the points and dominate the cost of a dense neighborhood.
+void FitSeed(const PointCloud& cloud, const NeighborhoodIndex& index, const Eigen::Vector3d& seed_W,
+             double radius_m, const FitOptions& options, SeedFit* out) {
+  std::vector<std::size_t> indices;
+  index.Radius(seed_W, radius_m, &indices);
+  const std::size_t n = indices.size();
+  const std::size_t max_points = static_cast<std::size_t>(options.max_points);
+  const std::size_t m = max_points > 0 && n > max_points ? max_points : n;
+  std::vector<Eigen::Vector3d> points_W;
+  points_W.reserve(m);
+  for (std::size_t i = 0; i < m; ++i) {
+    const std::size_t k =
+        m == n ? i : static_cast<std::size_t>(static_cast<std::uint64_t>(i) * n / m);
+    points_W.push_back(cloud.points[indices[k]].cast<double>());
+  }
+  out->seed_W = seed_W;
+  out->num_points = n;
+  out->fit = FitPatch(points_W, options);
 }
 
 // Stage 4 for one seed: slope, contact, positive residual and score.
@@ -181,7 +221,7 @@ std::string_view ToString(SeedOutcome outcome) {
 PipelineResult RunPipeline(const PointCloud& cloud, const Foot& foot,
                            const PipelineOptions& options, const PipelineProgress& progress) {
   options.Validate();
-  const Clock::time_point start = Clock::now();
+  StageClock total;
   const double radius_m = options.radius_m > 0.0
                               ? options.radius_m
                               : NeighborhoodRadiusForFootprint(foot.FootprintRadius());
@@ -192,34 +232,25 @@ PipelineResult RunPipeline(const PointCloud& cloud, const Foot& foot,
                         options.viewpoint_W.value_or(cloud.sensor_origin),
                         {}};
 
-  Clock::time_point t = Clock::now();
+  StageClock stage;
   const NeighborhoodIndex index(cloud);
-  result.timings.index_s = Seconds(t);
+  stage.Stop(&result.timings.index_s, &result.cpu_timings.index_s);
 
-  t = Clock::now();
   const std::vector<Eigen::Vector3d> seeds_W = PickSeeds(cloud, index, options);
-  result.timings.seeds_s = Seconds(t);
+  stage.Stop(&result.timings.seeds_s, &result.cpu_timings.seeds_s);
 
-  t = Clock::now();
-  SeedFitOptions fit_options;
-  fit_options.radius_m = radius_m;
-  fit_options.fit = options.fit;
-  fit_options.fit.viewpoint_W = result.viewpoint_W;
-  fit_options.threads = options.threads;
+  FitOptions fit_options = options.fit;
+  fit_options.viewpoint_W = result.viewpoint_W;
   result.seeds.resize(seeds_W.size());
   {
-    // FitAtSeeds one seed at a time inside our own loop, for the progress reports.
     ProgressReporter report(progress, "fit", seeds_W.size());
-    SeedFitOptions one = fit_options;
-    one.threads = 1;
     internal::ParallelFor(seeds_W.size(), options.threads, [&](std::size_t s) {
-      result.seeds[s].fit = std::move(FitAtSeeds(cloud, index, {&seeds_W[s], 1}, one).front());
+      FitSeed(cloud, index, seeds_W[s], radius_m, fit_options, &result.seeds[s].fit);
       report.Step();
     });
   }
-  result.timings.fit_s = Seconds(t);
+  stage.Stop(&result.timings.fit_s, &result.cpu_timings.fit_s);
 
-  t = Clock::now();
   const double reach_ball_m = std::hypot(foot.FootprintRadius(), options.residual_reach_m);
   {
     ProgressReporter report(progress, "contact", seeds_W.size());
@@ -228,9 +259,8 @@ PipelineResult RunPipeline(const PointCloud& cloud, const Foot& foot,
       report.Step();
     });
   }
-  result.timings.contact_s = Seconds(t);
+  stage.Stop(&result.timings.contact_s, &result.cpu_timings.contact_s);
 
-  t = Clock::now();
   std::vector<std::size_t> seed_of_map_patch;  // the seed of each map entry
   for (std::size_t s = 0; s < result.seeds.size(); ++s) {
     if (result.seeds[s].outcome != SeedOutcome::kFoothold) continue;
@@ -247,8 +277,8 @@ PipelineResult RunPipeline(const PointCloud& cloud, const Foot& foot,
       seed_of_map_patch.push_back(s);
     }
   }
-  result.timings.map_s = Seconds(t);
-  result.timings.total_s = Seconds(start);
+  stage.Stop(&result.timings.map_s, &result.cpu_timings.map_s);
+  total.Stop(&result.timings.total_s, &result.cpu_timings.total_s);
   return result;
 }
 

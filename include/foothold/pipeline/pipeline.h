@@ -3,8 +3,9 @@
 // Stages, in order (each timed in PipelineTimings):
 //  1. index:   a NeighborhoodIndex over the cloud (the image window on organized pinhole clouds);
 //  2. seeds:   the given points snapped to the cloud, or seed_count spread or salient seeds;
-//  3. fit:     at each seed, the neighborhood of radius r and a fitted, validated patch
-//              (FitAtSeeds, seed_fit.h);
+//  3. fit:     at each seed, the neighborhood of radius r, subsampled to at most
+//              FitOptions::max_points points, and a patch fitted and validated on them
+//              (FitPatch, patch_fit.h; a SeedFit as FitAtSeeds gives, seed_fit.h);
 //  4. contact: for each valid patch, its slope against up (too steep: rejected), then the
 //              contact of the foot (AnalyzeContact, heading from the options) and its positive
 //              residual against the cloud points near the sole, then the score (score.h);
@@ -61,7 +62,7 @@ struct SeedResult {
   std::optional<std::size_t> map_index;
 };
 
-/// Wall-clock seconds per stage (steady clock).
+/// Seconds per stage.
 struct PipelineTimings {
   double index_s = 0.0;
   double seeds_s = 0.0;
@@ -82,7 +83,11 @@ struct PipelineResult {
   double radius_m = 0.0;
   /// The viewpoint the normals point to (m, W).
   Eigen::Vector3d viewpoint_W = Eigen::Vector3d::Zero();
+  /// Wall-clock seconds per stage (steady clock).
   PipelineTimings timings = {};
+  /// Processor seconds per stage (std::clock: the whole process, every thread), the cost of the
+  /// work itself on a loaded machine.
+  PipelineTimings cpu_timings = {};
 };
 
 /// Progress: `stage` ("fit" or "contact"), seeds done, seeds in all. Called from the worker

@@ -31,10 +31,12 @@ std::string_view ToString(SeedMethod method);
 /// @throws std::invalid_argument naming `field` for an unknown name.
 SeedMethod SeedMethodFromString(std::string_view name, std::string_view field = "seed_method");
 
-/// The pipeline's default FitOptions::max_points: neighborhoods are subsampled to at most this
-/// many points. Measured on the simulated scene (benchmarks/README.md, tests/pipeline): 256
-/// points change the residual of flat-ground patches by well under a millimetre and keep their
-/// type, at a third of the fit time of the full ~1500-point neighborhoods.
+/// The pipeline's default FitOptions::max_points. The pipeline subsamples each neighborhood to at
+/// most this many points (every floor(i n / max_points)-th, in index order) before FitPatch, so
+/// that the fit, the boundary and the validation (exact residual, coverage) all run on the
+/// subsample; 0 keeps every point. Measured on the simulated scene (benchmarks/README.md): at 256
+/// the planes' median residual and the number of footholds stay within the noise of the
+/// all-points result, at a fraction of the fit time of neighborhoods of thousands of points.
 inline constexpr int kDefaultPipelineMaxPoints = 256;
 
 /// FitOptions with the pipeline's defaults (max_points = kDefaultPipelineMaxPoints; the rest as
@@ -52,9 +54,9 @@ struct PipelineOptions {
   SeedMethod seed_method = SeedMethod::kSpread;
   /// kSpread: the farthest-point sampling runs over at most this many valid points (every s-th
   /// valid point, s = ceil(valid / spread_candidates)), >= 1. Its cost is seed_count x this, so
-  /// the default 20000 keeps 300 seeds on a 640 x 480 frame at a few milliseconds while the
-  /// candidates are still a few millimetres apart.
-  std::size_t spread_candidates = 20000;
+  /// the default 5000 keeps 300 seeds on a 640 x 480 frame at about 2 ms while the candidates
+  /// (every ~60th pixel) are still a few centimetres apart, well under the seeds' spacing.
+  std::size_t spread_candidates = 5000;
   /// kSalient: radius (m) of the large normal neighborhood (SalientSeedOptions), > 0.
   double salient_normal_radius_m = 0.11;
   /// Seed of the random choices (the first spread seed, the salient candidates' order).
