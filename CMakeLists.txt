@@ -12,6 +12,7 @@ endif()
 option(FOOTHOLD_BUILD_TESTS "Build the unit and integration tests" ON)
 option(FOOTHOLD_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
 option(FOOTHOLD_BUILD_CLI "Build the foothold command-line tool" ON)
+option(FOOTHOLD_BUILD_PYTHON "Build the Python module (python/) when pybind11 and numpy are found" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(CompilerOptions)
@@ -61,6 +62,13 @@ if(FOOTHOLD_BUILD_CLI)
   foothold_set_target_options(foothold_cli)
   target_link_libraries(foothold_cli PRIVATE foothold CLI11::CLI11)
   target_compile_definitions(foothold_cli PRIVATE FOOTHOLD_VERSION="${PROJECT_VERSION}")
+endif()
+
+# cmake --install: library, headers, CLI, CMake package and pkg-config file (cmake/Install.cmake).
+include(Install)
+
+if(FOOTHOLD_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 if(FOOTHOLD_BUILD_TESTS)

@@ -50,3 +50,10 @@ foreach(source ${TEST_SOURCES})
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
+
+# Installing and consuming the package (tests/install/), and the Python module's pytest tests
+# (tests/python/, when python/ built the module).
+add_subdirectory(install)
+if(TARGET foothold_python)
+  add_subdirectory(python)
+endif()

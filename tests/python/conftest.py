@@ -1,0 +1,52 @@
+"""Shared fixtures of the foothold Python tests (run by ctest: tests/python/CMakeLists.txt).
+
+Real sensor clouds follow tests/support/test_data.h: they are read from $FOOTHOLD_REAL_DATA,
+else from the folder the build was configured with ($FOOTHOLD_DEFAULT_REAL_DATA, normally
+../shared/data/real); a test that needs a missing file skips with a message, or fails when
+FOOTHOLD_REQUIRE_REAL_DATA=1.
+"""
+
+import os
+import pathlib
+import shutil
+
+import pytest
+
+
+def _real_data_dir():
+    folder = os.environ.get("FOOTHOLD_REAL_DATA") or os.environ.get("FOOTHOLD_DEFAULT_REAL_DATA")
+    if folder and pathlib.Path(folder).is_dir():
+        return pathlib.Path(folder).resolve()
+    return None
+
+
+@pytest.fixture
+def real_data():
+    """real_data(name) -> the path of a real cloud, or skip (fail in CI) when it is missing."""
+
+    def find(name):
+        folder = _real_data_dir()
+        path = folder / name if folder else None
+        if path is None or not path.exists():
+            message = f"real data file {name} not found: set FOOTHOLD_REAL_DATA or add ../shared/data/real"
+            if os.environ.get("FOOTHOLD_REQUIRE_REAL_DATA") == "1":
+                pytest.fail(f"real data file {name} is missing (FOOTHOLD_REQUIRE_REAL_DATA=1)")
+            pytest.skip(message)
+        return path
+
+    return find
+
+
+@pytest.fixture
+def cli():
+    """The path of the built foothold CLI."""
+    path = os.environ.get("FOOTHOLD_CLI_PATH") or shutil.which("foothold")
+    if not path or not pathlib.Path(path).exists():
+        pytest.fail("the foothold CLI was not found: set FOOTHOLD_CLI_PATH (ctest sets it)")
+    return path
+
+
+@pytest.fixture
+def source_dir():
+    """The repository's root."""
+    return pathlib.Path(os.environ.get("FOOTHOLD_SOURCE_DIR", pathlib.Path(__file__).parents[2]))
