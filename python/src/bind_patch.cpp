@@ -172,6 +172,19 @@ void BindPatch(py::module_& m) {
       py::arg("patch"), py::arg("q_W"), "Exact distance (m) from q_W to the unbounded surface.");
   m.def("signed_distance_to_surface", &SignedDistanceToSurface, py::arg("patch"), py::arg("q_W"),
         "Signed distance (m), positive on the normal's side.");
+  // float32 points (a cloud's points) go to the library's single-precision overloads in place;
+  // anything else is read as float64. noconvert: a list or another dtype is never narrowed to
+  // float32.
+  using ExactFloatArray = py::array_t<float, py::array::c_style>;
+  m.def(
+      "rms_distance",
+      [](const Patch& patch, const ExactFloatArray& q_W) {
+        const FloatArray array(q_W);  // the same array: already float32 and C-contiguous
+        const auto points = PointsView(array, "q_W");
+        py::gil_scoped_release release;
+        return RmsDistance(patch, points);
+      },
+      py::arg("patch"), py::arg("q_W").noconvert());
   m.def(
       "rms_distance",
       [](const Patch& patch, const DoubleArray& q_W) {
@@ -181,7 +194,22 @@ void BindPatch(py::module_& m) {
       },
       py::arg("patch"), py::arg("q_W"),
       "RMS exact distance (m) from the (N, 3) points q_W (m) to the unbounded surface (the fit "
-      "residual). Raises ValueError when q_W is empty or a point is not finite.");
+      "residual); float32 and float64 C-contiguous arrays are read in place. Raises ValueError "
+      "when q_W is empty or a point is not finite.");
+  m.def(
+      "signed_distances",
+      [](const Patch& patch, const ExactFloatArray& q_W) {
+        const FloatArray array(q_W);  // the same array: already float32 and C-contiguous
+        const auto points = PointsView(array, "q_W");
+        py::array_t<double> out(static_cast<py::ssize_t>(points.size()));
+        const std::span<double> distances(out.mutable_data(), points.size());
+        {
+          py::gil_scoped_release release;
+          SignedDistances(patch, points, distances);
+        }
+        return out;
+      },
+      py::arg("patch"), py::arg("q_W").noconvert());
   m.def(
       "signed_distances",
       [](const Patch& patch, const DoubleArray& q_W) {
@@ -196,7 +224,8 @@ void BindPatch(py::module_& m) {
       },
       py::arg("patch"), py::arg("q_W"),
       "The signed distance (m) of every (N, 3) point to the unbounded surface, as an (N,) "
-      "array. Raises ValueError when a point is not finite.");
+      "array; float32 and float64 C-contiguous arrays are read in place. Raises ValueError when "
+      "a point is not finite.");
 
   py::class_<RayHit>(m, "RayHit", "The nearest intersection of a ray with a patch.")
       .def_readonly("p_W", &RayHit::p_W, "Hit point in W (m).")

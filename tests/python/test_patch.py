@@ -71,6 +71,12 @@ def test_distances_against_the_closest_point_and_sampling():
         assert signed[i] == pytest.approx(closest.signed_distance_m, rel=1e-12, abs=1e-15)
         assert abs(signed[i]) == pytest.approx(foothold.distance_to_surface(patch, q_W[i]), rel=1e-12, abs=1e-15)
     assert foothold.rms_distance(patch, q_W) == pytest.approx(math.sqrt(np.mean(signed**2)), rel=1e-12)
+    # float32 points (a cloud's) take the library's single-precision path, computed in double.
+    q32 = q_W.astype(np.float32)
+    np.testing.assert_allclose(foothold.signed_distances(patch, q32),
+                               foothold.signed_distances(patch, q32.astype(np.float64)), rtol=1e-12, atol=1e-15)
+    assert foothold.rms_distance(patch, q32) == pytest.approx(foothold.rms_distance(patch, q32.astype(np.float64)), rel=1e-12)
+    assert foothold.rms_distance(patch, q_W.tolist()) == foothold.rms_distance(patch, q_W)
     on = foothold.sample_uniform(patch, 500, seed=3)
     assert on.shape == (500, 3)
     assert np.abs(foothold.signed_distances(patch, on)).max() < 1e-12
