@@ -6,6 +6,11 @@ if(NOT rc EQUAL 0)
   message(STATUS "Python tests: ${Python_EXECUTABLE} cannot import pytest; not added")
   return()
 endif()
+# The tests that compare with the CLI skip when it is not built (FOOTHOLD_BUILD_CLI=OFF).
+set(FOOTHOLD_PYTHON_TEST_CLI "")
+if(TARGET foothold_cli)
+  set(FOOTHOLD_PYTHON_TEST_CLI "FOOTHOLD_CLI_PATH=$<TARGET_FILE:foothold_cli>")
+endif()
 file(GLOB FOOTHOLD_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.py)
 foreach(test_file ${FOOTHOLD_PYTHON_TESTS})
   get_filename_component(name ${test_file} NAME_WE)
@@ -13,5 +18,5 @@ foreach(test_file ${FOOTHOLD_PYTHON_TESTS})
     COMMAND "${Python_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${test_file}"
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(python_${name} PROPERTIES TIMEOUT 600 ENVIRONMENT
-    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;FOOTHOLD_CLI_PATH=$<TARGET_FILE:foothold_cli>;FOOTHOLD_DEFAULT_REAL_DATA=${FOOTHOLD_REAL_DATA_DIR};FOOTHOLD_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;${FOOTHOLD_PYTHON_TEST_CLI};FOOTHOLD_DEFAULT_REAL_DATA=${FOOTHOLD_REAL_DATA_DIR}")
 endforeach()

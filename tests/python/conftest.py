@@ -8,7 +8,6 @@ FOOTHOLD_REQUIRE_REAL_DATA=1.
 
 import os
 import pathlib
-import shutil
 
 import pytest
 
@@ -39,14 +38,11 @@ def real_data():
 
 @pytest.fixture
 def cli():
-    """The path of the built foothold CLI."""
-    path = os.environ.get("FOOTHOLD_CLI_PATH") or shutil.which("foothold")
-    if not path or not pathlib.Path(path).exists():
-        pytest.fail("the foothold CLI was not found: set FOOTHOLD_CLI_PATH (ctest sets it)")
+    """The path of the built foothold CLI; skips when the build has none (FOOTHOLD_BUILD_CLI=OFF)."""
+    path = os.environ.get("FOOTHOLD_CLI_PATH")
+    if not path:
+        pytest.skip("the foothold CLI is not built (ctest sets FOOTHOLD_CLI_PATH when it is)")
+    if not pathlib.Path(path).exists():
+        pytest.fail(f"FOOTHOLD_CLI_PATH={path} does not exist")
     return path
 
-
-@pytest.fixture
-def source_dir():
-    """The repository's root."""
-    return pathlib.Path(os.environ.get("FOOTHOLD_SOURCE_DIR", pathlib.Path(__file__).parents[2]))
