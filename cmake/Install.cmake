@@ -38,17 +38,18 @@ install(FILES "${PROJECT_BINARY_DIR}/footholdConfig.cmake"
   DESTINATION ${FOOTHOLD_CMAKE_INSTALL_DIR})
 
 # pkg-config: the prefix relative to <prefix>/<libdir>/pkgconfig. A static library also needs
-# its private dependencies at link time (libpng), so they are public requirements then.
+# its private dependencies at link time (libpng, yaml-cpp), so they are public requirements
+# then; -pthread is in Libs for the library's worker threads.
 file(RELATIVE_PATH FOOTHOLD_PC_PREFIX_FROM_PCFILEDIR
   "/prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/prefix")
 string(REGEX REPLACE "/$" "" FOOTHOLD_PC_PREFIX_FROM_PCFILEDIR
   "${FOOTHOLD_PC_PREFIX_FROM_PCFILEDIR}")
 if(FOOTHOLD_LIBRARY_TYPE STREQUAL "STATIC_LIBRARY")
-  set(FOOTHOLD_PC_REQUIRES "eigen3 nlohmann_json libpng")
+  set(FOOTHOLD_PC_REQUIRES "eigen3 nlohmann_json libpng yaml-cpp")
   set(FOOTHOLD_PC_REQUIRES_PRIVATE "")
 else()
   set(FOOTHOLD_PC_REQUIRES "eigen3 nlohmann_json")
-  set(FOOTHOLD_PC_REQUIRES_PRIVATE "libpng")
+  set(FOOTHOLD_PC_REQUIRES_PRIVATE "libpng yaml-cpp")
 endif()
 configure_file("${CMAKE_CURRENT_LIST_DIR}/foothold.pc.in" "${PROJECT_BINARY_DIR}/foothold.pc"
   @ONLY)
