@@ -71,3 +71,7 @@ endif()
 if(FOOTHOLD_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
+
+if(FOOTHOLD_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -11,8 +11,35 @@ function(foothold_set_target_options target)
   endif()
 endfunction()
 
-option(FOOTHOLD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-if(FOOTHOLD_SANITIZE)
+# FOOTHOLD_SANITIZE: OFF; ON or "address" (AddressSanitizer + UndefinedBehaviorSanitizer); "thread"
+# (ThreadSanitizer; tests/CMakeLists.txt then builds only the *_threads_test executables).
+set(FOOTHOLD_SANITIZE OFF CACHE STRING "Sanitizers: OFF, ON or address (ASan + UBSan), thread (TSan)")
+set_property(CACHE FOOTHOLD_SANITIZE PROPERTY STRINGS OFF ON address thread)
+string(TOLOWER "${FOOTHOLD_SANITIZE}" FOOTHOLD_SANITIZE_MODE)
+if(FOOTHOLD_SANITIZE_MODE STREQUAL "thread")
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+elseif(FOOTHOLD_SANITIZE_MODE STREQUAL "address" OR FOOTHOLD_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  set(FOOTHOLD_SANITIZE_MODE address)
+else()
+  set(FOOTHOLD_SANITIZE_MODE off)
+endif()
+
+# FOOTHOLD_FUZZ: the libFuzzer targets of fuzz/ (clang only; scripts/fuzz.sh builds them in
+# build-fuzz). Everything is compiled with the fuzzer's coverage instrumentation and ASan + UBSan;
+# the fuzz targets link libFuzzer (-fsanitize=fuzzer, fuzz/CMakeLists.txt).
+option(FOOTHOLD_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
+if(FOOTHOLD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "FOOTHOLD_FUZZ needs clang (libFuzzer): configure with "
+                        "-DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  if(NOT FOOTHOLD_SANITIZE_MODE STREQUAL "off")
+    message(FATAL_ERROR "FOOTHOLD_FUZZ brings its own sanitizers: leave FOOTHOLD_SANITIZE OFF")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
 endif()

@@ -29,6 +29,9 @@ foreach(source ${TEST_SOURCES})
   file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${source})
   string(REGEX REPLACE "\\.cpp$" "" name ${rel})
   string(REPLACE "/" "_" name ${name})
+  if(FOOTHOLD_SANITIZE_MODE STREQUAL "thread" AND NOT name MATCHES "_threads_test$")
+    continue()  # ThreadSanitizer builds only the tests that run several threads
+  endif()
   if(name MATCHES "_pcl_test$" AND (NOT PCL_FOUND OR FOOTHOLD_SANITIZE))
     # PCL is only a peer to compare against; its comparisons run in the plain build.
     message(STATUS "PCL not found or sanitized build: skipping ${name}")
