@@ -43,6 +43,19 @@ Eigen::Matrix3d Hat(const Eigen::Vector3d& v) {
 }
 
 Eigen::Matrix3d Exp(const Eigen::Vector3d& r) {
+  // Beyond this angle alpha [r]x + beta [r]x^2 would overflow (theta^2 ~ 1e308 at theta ~ 1e154):
+  // Rodrigues' formula with the unit axis instead. Found by fuzz/contact_fuzzer.cpp.
+  constexpr double kLargeAngle = 1e100;
+  const double scale = r.cwiseAbs().maxCoeff();
+  if (scale > kLargeAngle) {
+    const Eigen::Vector3d v = r / scale;  // largest component +-1, |v| in [1, sqrt 3]
+    const Eigen::Vector3d u = v.normalized();
+    double theta = scale * v.norm();
+    // |r| beyond the double range: the angle carries no digits there; reduce s modulo 2 pi.
+    if (!std::isfinite(theta)) theta = std::fmod(scale, 2.0 * M_PI) * v.norm();
+    const Eigen::Matrix3d U = Hat(u);
+    return Eigen::Matrix3d::Identity() + std::sin(theta) * U + (1.0 - std::cos(theta)) * (U * U);
+  }
   const ExpCoefficients c = Coefficients(r.norm());
   const Eigen::Matrix3d K = Hat(r);
   return Eigen::Matrix3d::Identity() + c.alpha * K + c.beta * (K * K);

@@ -98,5 +98,25 @@ TEST(So3, ExpDerivativeAtZeroIsTheGenerators) {
   }
 }
 
+// Found by fuzz/contact_fuzzer.cpp: for |r| above ~1e154, [r]x^2 overflowed and Exp gave NaN (a
+// patch with r = (1e300, 0, 0) had a NaN rotation). Any finite r now gives a rotation.
+TEST(So3, ExpOfHugeRotationVectorsIsARotation) {
+  for (const double a : {1e100, 1e154, 1e200, 1e300, 1.7e308}) {
+    for (const Eigen::Vector3d& axis :
+         {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, -1, 0), Eigen::Vector3d(1, 1, 1)}) {
+      const Eigen::Vector3d r = a * axis;  // (1, 1, 1) * 1.7e308 has a norm beyond double
+      const Eigen::Matrix3d R = Exp(r);
+      ASSERT_TRUE(R.allFinite()) << a;
+      EXPECT_LT((R.transpose() * R - Eigen::Matrix3d::Identity()).norm(), 1e-14) << a;
+      EXPECT_NEAR(R.determinant(), 1.0, 1e-14) << a;
+      EXPECT_LT((R * axis.normalized() - axis.normalized()).norm(), 1e-14) << a;  // the axis
+    }
+  }
+  // A single-axis r keeps its exact angle: the double 1e300 taken modulo 2 pi by std::cos/sin.
+  const Eigen::Matrix3d R = Exp(Eigen::Vector3d(0, 0, 1e300));
+  EXPECT_NEAR(R(0, 0), std::cos(1e300), 1e-15);
+  EXPECT_NEAR(R(1, 0), std::sin(1e300), 1e-15);
+}
+
 }  // namespace
 }  // namespace foothold

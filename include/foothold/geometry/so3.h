@@ -16,7 +16,9 @@ namespace foothold {
 /// [v]x, the skew-symmetric matrix with [v]x w = v x w.
 Eigen::Matrix3d Hat(const Eigen::Vector3d& v);
 
-/// The rotation matrix of rotation vector `r` (radians). Any finite r is accepted.
+/// The rotation matrix of rotation vector `r` (radians). Any finite r is accepted; above
+/// |r| = 1e100 the unit-axis form I + sin(theta) [u]x + (1 - cos(theta)) [u]x^2 is used, and a
+/// |r| beyond the double range (about 1.8e308) has the angle |r / s| fmod(s, 2 pi), s = max |r_i|.
 Eigen::Matrix3d Exp(const Eigen::Vector3d& r);
 
 /// The partial derivatives dExp(r)/dr_i, i = 0, 1, 2, each a 3x3 matrix.

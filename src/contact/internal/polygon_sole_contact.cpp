@@ -257,8 +257,10 @@ ContactSet PolygonSoleContact(const Patch& patch, std::span<const Eigen::Vector2
   std::sort(singles.begin(), singles.end(),
             [](const auto& a, const auto& b) { return a.first > b.first; });
   SmallList<Eigen::Vector2d, 2 * kMaxVertices + 2> points;
-  for (const auto& [z, u] : singles) {
-    if (z < floor) break;
+  // Not a structured binding: clang 14 (the fuzz build) cannot capture one in the lambda below.
+  for (const auto& single : singles) {
+    const Eigen::Vector2d& u = single.second;
+    if (single.first < floor) break;
     if (on_line(u)) continue;
     const bool seen = std::any_of(points.begin(), points.end(),
                                   [&](const Eigen::Vector2d& p) { return connected(p, u); });
