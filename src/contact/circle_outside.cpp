@@ -146,6 +146,10 @@ void AddCenteredEllipseArcs(OutsideArcs& out, double a, double b, double r,
 constexpr int kGridCells = 16;
 constexpr double kMinCell = 1e-10;  // rad
 constexpr int kMaxStack = 64;
+// Most halvings per circle (a quartic has at most 4 crossings, so a handful of near-tangencies
+// need at most ~40 each); past it the cells left are treated as near-tangencies. Only values at
+// the edge of the double range come near it.
+constexpr int kMaxSplits = 100000;
 
 struct UnitGrid {
   std::array<double, kGridCells + 1> c;
@@ -206,6 +210,15 @@ class EllipseCrossings {
 
   void AddArcs(OutsideArcs& out) {
     out_ = &out;
+    // Beyond the double range (lengths far outside the documented 1e-150 .. 1e150 m, e.g. an
+    // ellipse 1e-320 m wide) the coefficients overflow; no yaw is certified to fit there. Found
+    // by fuzz/contact_fuzzer.cpp, which hung here: with NaN coefficients no cell ever settled.
+    if (!std::isfinite(c0_) || !std::isfinite(r1_) || !std::isfinite(c2_) || !std::isfinite(m2_) ||
+        !std::isfinite(m3_) || !std::isfinite(tol_) || !std::isfinite(slope_tol_)) {
+      out.all = true;
+      return;
+    }
+    splits_left_ = kMaxSplits;
     if (c0_ + r1_ + std::abs(c2_) <= tol_) return;  // max f <= 0: always inside.
     if (c0_ - r1_ - std::abs(c2_) > tol_) {         // min f > 0: always outside.
       out.all = true;
@@ -304,7 +317,7 @@ class EllipseCrossings {
           std::min(std::abs(l.v), std::abs(r.v)) > 0.125 * m2_ * h * h + tol_) {
         continue;  // (ii) no crossing.
       }
-      if (h < kMinCell || top + 2 > kMaxStack) {
+      if (h < kMinCell || top + 2 > kMaxStack || --splits_left_ < 0) {
         NearTangency(l, r);
         continue;
       }
@@ -442,6 +455,7 @@ class EllipseCrossings {
   };
   std::array<Cell, kMaxStack> stack_;
   OutsideArcs* out_ = nullptr;
+  int splits_left_ = kMaxSplits;
   bool outside_at_zero_ = false;
   bool outside_ = false;
   bool wrap_open_ = false;  // The arc through psi = 0 has not been closed yet.

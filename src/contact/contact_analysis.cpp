@@ -35,7 +35,19 @@ std::string Text(const Eigen::Vector2d& v) {
   return "(" + internal::ToText(v.x()) + ", " + internal::ToText(v.y()) + ")";
 }
 
+// A heading must be finite and nonzero (any length: a subnormal one is still a direction).
+void ValidateHeading(const Eigen::Vector3d& heading_W) {
+  auto text = [&] {
+    return "(" + internal::ToText(heading_W.x()) + ", " + internal::ToText(heading_W.y()) + ", " +
+           internal::ToText(heading_W.z()) + ")";
+  };
+  if (!heading_W.allFinite()) ThrowInvalid("heading", text(), "must be finite");
+  if (heading_W.isZero(0.0)) ThrowInvalid("heading", text(), "must be a nonzero direction");
+}
+
+// Every field is checked, also one the analysis would not use (a heading with a given yaw).
 void ValidateQuery(const ContactQuery& q) {
+  if (q.heading_W) ValidateHeading(*q.heading_W);
   if (q.yaw_rad) RequireValue(std::isfinite(*q.yaw_rad), "yaw", *q.yaw_rad, "must be finite (rad)");
   if (!q.offset_L.allFinite()) ThrowInvalid("offset", Text(q.offset_L), "must be finite (m)");
   RequireValue(std::isfinite(q.contact_tolerance_m) && q.contact_tolerance_m > 0.0,
@@ -59,14 +71,12 @@ Pose ContactPose(const Patch& patch, double yaw_rad, const Eigen::Vector2d& offs
 }
 
 double HeadingYaw(const Patch& patch, const Eigen::Vector3d& heading_W) {
-  auto text = [&] {
-    return "(" + internal::ToText(heading_W.x()) + ", " + internal::ToText(heading_W.y()) + ", " +
-           internal::ToText(heading_W.z()) + ")";
-  };
-  if (!heading_W.allFinite()) ThrowInvalid("heading", text(), "must be finite");
-  if (!(heading_W.norm() > 0.0)) ThrowInvalid("heading", text(), "must be a nonzero direction");
-  const Eigen::Vector3d h_L = patch.pose().DirectionToLocal(heading_W);
-  if (h_L.head<2>().norm() <= 1e-9 * heading_W.norm()) return 0.0;
+  ValidateHeading(heading_W);
+  // Scaled by its largest component first, so that neither a tiny (subnormal) nor a huge heading
+  // under- or overflows in the norms below.
+  const Eigen::Vector3d h_W = heading_W / heading_W.cwiseAbs().maxCoeff();
+  const Eigen::Vector3d h_L = patch.pose().DirectionToLocal(h_W);
+  if (h_L.head<2>().norm() <= 1e-9 * h_W.norm()) return 0.0;
   return WrapYaw(std::atan2(h_L.y(), h_L.x()));
 }
 
@@ -116,18 +126,31 @@ ContactAnalysis AnalyzeContact(const Patch& patch, const Foot& foot, const Conta
   c.yaw_rad = yaw;
   c.offset_L = query.offset_L;
   c.set = foot.Localize(patch, yaw, query.offset_L, query.contact_tolerance_m);
-  c.X_WS = ContactPose(patch, yaw, query.offset_L, c.set.delta_m);
   const std::vector<Eigen::Vector3d> points_L = c.set.AllPoints();
   c.points_W.reserve(points_L.size());
   std::vector<Eigen::Vector2d> points_S;
   points_S.reserve(points_L.size());
   const double cs = std::cos(yaw);
   const double sn = std::sin(yaw);
+  bool finite = std::isfinite(c.set.delta_m) &&
+                patch.pose()
+                    .ToWorld(Eigen::Vector3d(query.offset_L.x(), query.offset_L.y(), c.set.delta_m))
+                    .allFinite();
   for (const Eigen::Vector3d& p : points_L) {
     c.points_W.push_back(patch.pose().ToWorld(p));
     const Eigen::Vector2d d = p.head<2>() - query.offset_L;  // Rz(yaw)^T d
     points_S.emplace_back(cs * d.x() + sn * d.y(), -sn * d.x() + cs * d.y());
+    finite =
+        finite && p.allFinite() && c.points_W.back().allFinite() && points_S.back().allFinite();
   }
+  if (!finite) {  // found by fuzz/contact_fuzzer.cpp
+    out.reason = "the contact of foot " + foot.Description() + " at offset " +
+                 Text(query.offset_L) +
+                 " is not representable in double precision (lift, contact points or pose not "
+                 "finite): sizes, curvatures or offsets far outside the physical range";
+    return out;
+  }
+  c.X_WS = ContactPose(patch, yaw, query.offset_L, c.set.delta_m);
   c.support = ComputeSupportPolygon(points_S);
   c.stable = foot.IsStable(c.support);
   if (query.cloud_W) {

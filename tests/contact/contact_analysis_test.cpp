@@ -204,12 +204,50 @@ TEST(ContactAnalysis, BadQueriesThrow) {
   expect_throw(q, "heading");
   q.heading_W = Eigen::Vector3d(NAN, 0, 0);
   expect_throw(q, "heading");
+  // Found by fuzz/contact_fuzzer.cpp: a bad heading passed unnoticed when a yaw was given (or no
+  // yaw fits), because it was only checked when used. Every field is checked now.
+  q.yaw_rad = 0.5;
+  expect_throw(q, "heading");
+  q.heading_W = Eigen::Vector3d::Zero();
+  expect_throw(q, "heading");
   q = {};
   q.contact_tolerance_m = 0.0;
   expect_throw(q, "contact tolerance");
   q = {};
   q.residual_threshold_m = -1.0;
   expect_throw(q, "positive residual threshold");
+}
+
+// Found by fuzz/contact_fuzzer.cpp: a subnormal heading is a nonzero direction, but its norm
+// underflowed to 0 and it was rejected; a huge one overflowed. Both now give the yaw of their
+// direction.
+TEST(ContactAnalysis, TinyAndHugeHeadingsGiveTheYawOfTheirDirection) {
+  const Patch p(SurfaceType::kPlane, {0, 0}, Boundary::Circle(0.2), Pose());
+  for (const double scale : {1e-320, 1e-300, 1.0, 1e300}) {
+    EXPECT_NEAR(HeadingYaw(p, Eigen::Vector3d(0, scale, 0)), M_PI / 2, 1e-15) << scale;
+    EXPECT_NEAR(HeadingYaw(p, Eigen::Vector3d(-scale, -scale, scale)), 1.25 * M_PI, 1e-15) << scale;
+  }
+  EXPECT_EQ(HeadingYaw(p, Eigen::Vector3d(0, 0, 1e-320)), 0.0);  // along the normal
+}
+
+// Found by fuzz/contact_fuzzer.cpp: values far outside the physical range made the lift NaN and
+// AnalyzeContact threw from the pose ("Pose.t[0] = -nan"). It now reports no contact, saying why.
+TEST(ContactAnalysis, ContactsBeyondDoublePrecisionAreAStatus) {
+  ContactQuery q;
+  // A 0.45 mm radius of curvature 26 m from the apex of a 22 km paraboloid.
+  const Patch steep(SurfaceType::kEllipticParaboloid, {2218.9, 0.999999999999999},
+                    Boundary::Ellipse(22102, 16129),
+                    Pose(Eigen::Vector3d(0, 0, 261.75), Eigen::Vector3d::Zero()));
+  q.offset_L = {26.114, 0};
+  const ContactAnalysis a = AnalyzeContact(steep, SphericalFoot(0.024), q);
+  EXPECT_FALSE(a.contact.has_value());
+  EXPECT_NE(a.reason.find("not representable"), std::string::npos) << a.reason;
+  // A sphere of subnormal curvature (radius 1.4e309 m overflows) under a 64 km ball.
+  const Patch flat_sphere(SurfaceType::kSphere, {6.9525599177860659e-310, 6.9525599177860659e-310},
+                          Boundary::Circle(63990), Pose());
+  const ContactAnalysis b = AnalyzeContact(flat_sphere, SphericalFoot(63990), ContactQuery{});
+  EXPECT_FALSE(b.contact.has_value());
+  EXPECT_NE(b.reason.find("not representable"), std::string::npos) << b.reason;
 }
 
 TEST(ContactJson, CarriesEveryField) {

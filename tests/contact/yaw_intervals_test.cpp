@@ -559,6 +559,24 @@ TEST(RectangleYawIntervals, CentrallySymmetricAboutTheOrigin) {
   }
 }
 
+// Found by fuzz/contact_fuzzer.cpp: ellipses so thin that the crossing function's coefficients
+// overflow (far outside the documented 1e-150 .. 1e150 m) made the cell subdivision run for
+// ever (no cell settled with NaN bounds). They now return: no yaw fits.
+TEST(RectangleYawIntervals, EllipsesBeyondTheDoubleRangeReturn) {
+  EXPECT_TRUE(RectangleYawIntervals(Boundary::Ellipse(0.1, 8.3138050001096866e-275), 1e-9, 1e-9,
+                                    {1e-9, 1e-9})
+                  .empty());
+  EXPECT_TRUE(RectangleYawIntervals(Boundary::Ellipse(3853, 2.2250738585072014e-308),
+                                    2.2250738585072014e-308, 2.2250738585072014e-308,
+                                    {2.2250738585072014e-308, 2.2250738585072014e-308})
+                  .empty());
+  // Outside the documented range the answer is not guaranteed, but it comes back well formed.
+  for (const YawInterval& i :
+       RectangleYawIntervals(Boundary::Ellipse(5.6e-241, 4.9e-324), 1e-300, 1e-300, {0, 0})) {
+    EXPECT_TRUE(0 <= i.lo && i.lo <= i.hi && i.hi <= 2 * M_PI);
+  }
+}
+
 TEST(RectangleYawIntervals, RejectsBadInput) {
   const Boundary b = Boundary::Circle(1.0);
   const double nan = std::numeric_limits<double>::quiet_NaN();

@@ -87,7 +87,10 @@ double HeadingYaw(const Patch& patch, const Eigen::Vector3d& heading_W);
 /// @throws std::invalid_argument if `intervals` is empty.
 double NearestValidYaw(const std::vector<YawInterval>& intervals, double yaw_rad);
 
-/// Runs the analysis.
+/// Runs the analysis. When the lift, a contact point or the foot's pose is not finite in double
+/// precision (sizes, curvatures or offsets far outside the physical range, e.g. a 1e-300 m ball
+/// or a 1e7 m paraboloid), there is no contact and the reason says so: the output never holds a
+/// NaN or an infinity.
 /// @throws std::invalid_argument naming the field for a non-finite yaw, offset or heading, a
 ///     zero heading, or a tolerance or threshold out of range.
 ContactAnalysis AnalyzeContact(const Patch& patch, const Foot& foot, const ContactQuery& query);
