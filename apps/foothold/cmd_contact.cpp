@@ -96,9 +96,10 @@ void RegisterContact(CLI::App& app) {
   cmd->add_option("--residual-threshold", args->residual_threshold,
                   "Positive residual risk threshold (m), the paper's 3.17 mm by default")
       ->default_val(kDefaultPositiveResidualThreshold_m);
-  // Exit status 0 either way: the JSON says which patches have a contact. (kNoFoothold would
-  // need main() to pass a callback's exit code through; today it maps CLI11 errors to usage.)
-  cmd->callback([args] { RunContact(*args); });
+  // Exit status kNoFoothold (1) when no patch has a contact (the JSON is printed either way).
+  cmd->callback([args] {
+    if (!RunContact(*args)) SetExitCode(kNoFoothold);
+  });
 }
 
 }  // namespace foothold::cli

@@ -1,6 +1,7 @@
 // The foothold CLI's subcommands. Each file cmd_<name>.cpp defines one Register function that
 // adds its subcommand to the app; the subcommand's callback only parses, calls the public API
-// and writes the result. Errors propagate as exceptions to main(), which maps them to exit codes.
+// and writes the result. Errors propagate as exceptions to main(), which maps them to exit codes;
+// an outcome that is not an error (no foothold found) is reported with SetExitCode.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -14,6 +15,15 @@ enum ExitCode : int {
   kUsageError = 2,  ///< Bad command-line arguments.
   kInputError = 3,  ///< A file could not be read, or a value in it is invalid.
 };
+
+/// The exit code main() returns when the command line parsed and the subcommand's callback
+/// returned normally; kSuccess unless the callback set another (exceptions take precedence).
+inline ExitCode& CommandExitCode() {
+  static ExitCode code = kSuccess;
+  return code;
+}
+/// Called by a subcommand's callback to report an outcome, e.g. kNoFoothold.
+inline void SetExitCode(ExitCode code) { CommandExitCode() = code; }
 
 /// `foothold info CLOUD [--depth-scale S] [--intrinsics fx,fy,cx,cy] [--json]`: prints the
 /// number of points and valid points, the organization, the bounds of the valid points (m), the

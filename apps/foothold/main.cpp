@@ -29,5 +29,5 @@ int main(int argc, char** argv) {
     std::cerr << "foothold: " << e.what() << "\n";
     return ExitCode::kInputError;
   }
-  return ExitCode::kSuccess;
+  return foothold::cli::CommandExitCode();
 }
