@@ -13,10 +13,11 @@ namespace foothold {
 
 RectangularFoot::RectangularFoot(double length_m, double width_m)
     : length_m_(length_m), width_m_(width_m) {
-  RequireValue(std::isfinite(length_m) && length_m > 0.0, "foot length", length_m,
-               "must be a finite length > 0 (m)");
-  RequireValue(std::isfinite(width_m) && width_m > 0.0, "foot width", width_m,
-               "must be a finite length > 0 (m)");
+  // Half a size must not underflow to 0 (a 5e-324 m sole: found by fuzz/contact_fuzzer.cpp).
+  RequireValue(std::isfinite(length_m) && length_m / 2 > 0.0, "foot length", length_m,
+               "must be a finite length > 0 (m) whose half is > 0");
+  RequireValue(std::isfinite(width_m) && width_m / 2 > 0.0, "foot width", width_m,
+               "must be a finite length > 0 (m) whose half is > 0");
 }
 
 RectangularFoot RectangularFoot::Parse(std::string_view parameters, std::string_view text) {

@@ -1,5 +1,6 @@
 // Feet: the text form, validation, footprints and the yaw rules.
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -80,6 +81,12 @@ TEST(Foot, ConstructorsRejectBadSizes) {
     EXPECT_THROW(RectangularFoot(0.2, bad), std::invalid_argument);
     EXPECT_THROW(SphericalFoot{bad}, std::invalid_argument);
   }
+  // Found by fuzz/contact_fuzzer.cpp: the smallest double's half is 0, and the yaw intervals
+  // threw "hy = 0" for a sole accepted as valid. Such a sole is rejected now.
+  const double tiny = std::numeric_limits<double>::denorm_min();
+  EXPECT_THROW(RectangularFoot(0.2, tiny), std::invalid_argument);
+  EXPECT_THROW(RectangularFoot(tiny, 0.1), std::invalid_argument);
+  EXPECT_NO_THROW(RectangularFoot(0.2, 2 * tiny));
 }
 
 TEST(Foot, FootprintsAndSoles) {
