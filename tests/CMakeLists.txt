@@ -58,7 +58,9 @@ endforeach()
 
 # Installing and consuming the package (tests/install/), and the Python module's pytest tests
 # (tests/python/, when python/ built the module).
-add_subdirectory(install)
+if(NOT FOOTHOLD_SANITIZE_MODE STREQUAL "thread")
+  add_subdirectory(install)  # ThreadSanitizer builds run only the *_threads_test tests
+endif()
 if(TARGET foothold_python)
   add_subdirectory(python)
 endif()

@@ -219,9 +219,10 @@ void RegisterRun(CLI::App& app) {
                       "Worker threads (default 0: all cores); the output does not depend on it")
           ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--quiet", args->quiet, "No progress bar and no summary on stderr");
-  // RunRun's result says whether any foothold was found (exit code kNoFoothold otherwise, once
-  // main() passes a callback's exit code through).
-  cmd->callback([args] { RunRun(*args); });
+  // No foothold in the map: exit code kNoFoothold (the map is still written).
+  cmd->callback([args] {
+    if (!RunRun(*args)) SetExitCode(kNoFoothold);
+  });
 }
 
 }  // namespace foothold::cli

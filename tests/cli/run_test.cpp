@@ -120,6 +120,17 @@ TEST_F(RunCli, FlagsOverrideTheConfig) {
   EXPECT_EQ(nlohmann::json::parse(seeded.out)["seeds"], 2);
 }
 
+// A sole bigger than every patch finds no foothold: exit code 1, and the map is still written.
+TEST_F(RunCli, NoFootholdExits1WithAnEmptyMap) {
+  const test::CommandResult r =
+      Cli("run " + Path("scene.pcd") + " --foot rect:3x2 --seeds 10 --quiet --out " +
+          Path("none.json"));
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const nlohmann::json map = nlohmann::json::parse(Read("none.json"));
+  EXPECT_TRUE(map["patches"].empty());
+  EXPECT_EQ(map["seeds"], 10);
+}
+
 TEST_F(RunCli, UsageAndInputErrors) {
   // No foot: a usage error.
   EXPECT_EQ(Cli("run " + Path("scene.pcd")).exit_code, 2);

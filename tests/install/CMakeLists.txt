@@ -2,7 +2,7 @@
 # consumer/ against it with find_package(foothold) and with pkg-config, and runs both
 # (install_test.cmake). It needs the library and the CLI built (ctest does not build them).
 set(FOOTHOLD_INSTALL_TEST_FLAGS "")
-if(FOOTHOLD_SANITIZE)
+if(FOOTHOLD_SANITIZE_MODE STREQUAL "address")
   set(FOOTHOLD_INSTALL_TEST_FLAGS "-fsanitize=address,undefined -fno-sanitize-recover=all")
 endif()
 set(FOOTHOLD_INSTALL_TEST_CLI OFF)
