@@ -47,13 +47,7 @@ Patch MakePatch(SurfaceType s) {
   return Patch(SurfaceType::kPlane, {0, 0}, Boundary::Circle(0.12), kPose);
 }
 
-constexpr SurfaceType kSurfaces[] = {SurfaceType::kPlane,
-                                     SurfaceType::kEllipticParaboloid,
-                                     SurfaceType::kHyperbolicParaboloid,
-                                     SurfaceType::kCylindricParaboloid,
-                                     SurfaceType::kCircularParaboloid,
-                                     SurfaceType::kSphere,
-                                     SurfaceType::kCylinder};
+constexpr auto& kSurfaces = kAllSurfaceTypes;
 
 const RectangularFoot kFoot(0.20, 0.10);
 

@@ -23,15 +23,8 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-constexpr SurfaceType kSurfaces[] = {SurfaceType::kPlane,
-                                     SurfaceType::kEllipticParaboloid,
-                                     SurfaceType::kHyperbolicParaboloid,
-                                     SurfaceType::kCylindricParaboloid,
-                                     SurfaceType::kCircularParaboloid,
-                                     SurfaceType::kSphere,
-                                     SurfaceType::kCylinder};
-constexpr BoundaryType kBoundaries[] = {BoundaryType::kCircle, BoundaryType::kEllipse,
-                                        BoundaryType::kRectangle, BoundaryType::kQuad};
+constexpr auto& kSurfaces = kAllSurfaceTypes;
+constexpr auto& kBoundaries = kAllBoundaryTypes;
 
 void ExpectInvalid(const std::function<void()>& f, const std::vector<std::string>& parts) {
   try {
