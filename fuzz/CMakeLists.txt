@@ -15,3 +15,4 @@ endforeach()
 add_executable(make_seeds ${CMAKE_CURRENT_SOURCE_DIR}/tools/make_seeds.cpp)
 foothold_set_target_options(make_seeds)
 target_link_libraries(make_seeds PRIVATE foothold)
+target_include_directories(make_seeds PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # support/lzf_reference.h

@@ -11,6 +11,8 @@
 
 #include <Eigen/Core>
 
+#include "foothold/io/point_cloud.h"
+
 namespace foothold::fuzz {
 
 /// Stops the fuzzer with a crash report when `condition` is false (libFuzzer saves the input).
@@ -96,5 +98,15 @@ class FuzzInput {
   std::size_t size_;
   std::size_t pos_ = 0;
 };
+
+/// Checks that `back` (a cloud written and read again) is `cloud`: the grid, the colours and the
+/// points bit for bit.
+inline void CheckSameCloud(const PointCloud& back, const PointCloud& cloud) {
+  Check(back.width == cloud.width && back.height == cloud.height);
+  Check(back.points.size() == cloud.points.size());
+  Check(back.rgba == cloud.rgba);
+  Check(cloud.points.empty() || std::memcmp(back.points.data(), cloud.points.data(),
+                                            cloud.points.size() * sizeof(cloud.points[0])) == 0);
+}
 
 }  // namespace foothold::fuzz

@@ -3,7 +3,6 @@
 // trip through EncodePcd bit for bit.
 #include <cstddef>
 #include <cstdint>
-#include <cstring>
 #include <span>
 
 #include "foothold/common/error.h"
@@ -24,10 +23,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   Check(cloud.points.size() == std::size_t{cloud.width} * cloud.height);
   const std::vector<std::byte> encoded = foothold::EncodePcd(cloud);
   const foothold::PointCloud back = foothold::ReadPcd(encoded, "fuzz-round-trip.pcd");
-  Check(back.width == cloud.width && back.height == cloud.height);
-  Check(back.points.size() == cloud.points.size());
-  Check(back.rgba == cloud.rgba);
-  Check(cloud.points.empty() || std::memcmp(back.points.data(), cloud.points.data(),
-                                            cloud.points.size() * sizeof(cloud.points[0])) == 0);
+  foothold::fuzz::CheckSameCloud(back, cloud);
   return 0;
 }

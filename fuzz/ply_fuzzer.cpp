@@ -3,7 +3,6 @@
 // trip through EncodePly (binary little and big endian) bit for bit.
 #include <cstddef>
 #include <cstdint>
-#include <cstring>
 #include <span>
 
 #include "foothold/common/error.h"
@@ -27,11 +26,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
        {foothold::PlyFormat::kBinaryLittleEndian, foothold::PlyFormat::kBinaryBigEndian}) {
     const std::vector<std::byte> encoded = foothold::EncodePly(cloud, format);
     const foothold::PointCloud back = foothold::ReadPly(encoded, "fuzz-round-trip.ply");
-    Check(back.width == cloud.width && back.height == cloud.height);
-    Check(back.points.size() == cloud.points.size());
-    Check(back.rgba == cloud.rgba);
-    Check(cloud.points.empty() || std::memcmp(back.points.data(), cloud.points.data(),
-                                              cloud.points.size() * sizeof(cloud.points[0])) == 0);
+    foothold::fuzz::CheckSameCloud(back, cloud);
   }
   return 0;
 }

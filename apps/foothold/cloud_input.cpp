@@ -2,6 +2,8 @@
 
 #include <charconv>
 #include <cmath>
+#include <fstream>
+#include <stdexcept>
 #include <string>
 
 #include "foothold/common/error.h"
@@ -32,6 +34,12 @@ PointCloud ReadCloudInput(const CloudInput& input) {
                                            input.intrinsics[2], input.intrinsics[3]};
   }
   return ReadCloud(input.path, options);
+}
+
+void WriteTextFile(const std::string& path, const std::string& text) {
+  std::ofstream file(path, std::ios::binary | std::ios::trunc);
+  file << text;
+  if (!file.flush()) throw std::runtime_error(path + ": cannot be written");
 }
 
 CLI::Option* AddVector3Option(CLI::App* cmd, const std::string& name, std::vector<double>* value,

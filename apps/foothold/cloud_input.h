@@ -1,5 +1,5 @@
 // Command-line helpers shared by the subcommands: the cloud file argument with its depth-image
-// options, and x,y,z vectors.
+// options, output files, and x,y,z vectors.
 #pragma once
 
 #include <string>
@@ -27,6 +27,10 @@ void AddCloudInput(CLI::App* cmd, CloudInput* input);
 /// Reads the cloud (cloud_io.h).
 /// @throws std::invalid_argument for a .png without --intrinsics; as ReadCloud otherwise.
 PointCloud ReadCloudInput(const CloudInput& input);
+
+/// Writes `text` to the file at `path`, replacing it.
+/// @throws std::runtime_error naming the file if it cannot be written.
+void WriteTextFile(const std::string& path, const std::string& text);
 
 /// Adds an option `name` taking x,y,z (three comma-separated numbers) into `value`.
 CLI::Option* AddVector3Option(CLI::App* cmd, const std::string& name, std::vector<double>* value,

@@ -2,7 +2,6 @@
 //                    [--surface ...] [--boundary ...] [--viewpoint X,Y,Z] [--out FILE] ...
 // Fits and validates a patch at each seed of a cloud, as JSON (io/fit_json.h).
 
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -105,9 +104,7 @@ void RunFit(const FitArgs& args) {
     std::cout << text;
     return;
   }
-  std::ofstream file(args.out, std::ios::binary | std::ios::trunc);
-  file << text;
-  if (!file.flush()) throw std::runtime_error(args.out + ": cannot be written");
+  WriteTextFile(args.out, text);
 }
 
 }  // namespace

@@ -7,7 +7,6 @@
 #include <unistd.h>
 
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -120,12 +119,6 @@ PipelineConfig Options(const RunArgs& args) {
   return config;
 }
 
-void WriteText(const std::string& path, const std::string& text) {
-  std::ofstream file(path, std::ios::binary | std::ios::trunc);
-  file << text;
-  if (!file.flush()) throw std::runtime_error(path + ": cannot be written");
-}
-
 // Runs the pipeline and writes its outputs; returns whether the map holds any foothold.
 bool RunRun(const RunArgs& args) {
   const PipelineConfig config = Options(args);
@@ -147,7 +140,7 @@ bool RunRun(const RunArgs& args) {
   if (args.out.empty()) {
     std::cout << text;
   } else {
-    WriteText(args.out, text);
+    WriteTextFile(args.out, text);
   }
   if (!args.view.empty()) WriteHtmlView(args.view, cloud, map);
   if (!args.png.empty()) WritePngView(args.png, cloud, map, args.png_size[0], args.png_size[1]);

@@ -1,12 +1,12 @@
 // foothold scene: renders the built-in rough terrain through the simulated Kinect-like depth
 // camera and writes the organized cloud (world frame, z up) and, optionally, the ground truth.
 #include <cstdint>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
 #include <string>
 
+#include "cloud_input.h"
 #include "commands.h"
 #include "foothold/io/cloud_io.h"
 #include "foothold/scene/scene_json.h"
@@ -36,10 +36,8 @@ void RunScene(const SceneOptions& options) {
   std::cout << "scene: " << scan.cloud.width << "x" << scan.cloud.height << " cloud, " << valid
             << " valid points, written to " << options.out << "\n";
   if (!options.truth.empty()) {
-    std::ofstream file(options.truth, std::ios::trunc);
-    if (!file) throw std::runtime_error("cannot write " + options.truth);
-    file << ScanTruthToJson(terrain, camera, options.seed, scan).dump() << "\n";
-    if (!file.flush()) throw std::runtime_error("cannot write " + options.truth);
+    WriteTextFile(options.truth,
+                  ScanTruthToJson(terrain, camera, options.seed, scan).dump() + "\n");
     std::cout << "scene: ground truth written to " << options.truth << "\n";
   }
 }

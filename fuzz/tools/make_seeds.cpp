@@ -27,6 +27,7 @@
 #include "foothold/io/pcd.h"
 #include "foothold/io/ply.h"
 #include "foothold/patch/sampling.h"
+#include "support/lzf_reference.h"
 
 namespace fs = std::filesystem;
 
@@ -75,44 +76,6 @@ std::string PcdAscii(const foothold::PointCloud& c) {
   return s;
 }
 
-// An LZF block: greedy longest earlier match (length 3..264, distance 1..8192), else literals.
-Bytes Lzf(const Bytes& in) {
-  Bytes out, literal;
-  auto flush = [&] {
-    if (literal.empty()) return;
-    out.push_back(static_cast<std::byte>(literal.size() - 1));
-    out.insert(out.end(), literal.begin(), literal.end());
-    literal.clear();
-  };
-  std::size_t i = 0;
-  while (i < in.size()) {
-    std::size_t best = 0, best_distance = 0;
-    const std::size_t max_length = std::min<std::size_t>(264, in.size() - i);
-    for (std::size_t distance = 1; distance <= std::min<std::size_t>(i, 8192); ++distance) {
-      std::size_t n = 0;
-      while (n < max_length && in[i - distance + n] == in[i + n]) ++n;
-      if (n > best) best = n, best_distance = distance;
-    }
-    if (best >= 3) {
-      flush();
-      const std::size_t length = best - 2, offset = best_distance - 1;
-      if (length < 7) {
-        out.push_back(static_cast<std::byte>((length << 5) | (offset >> 8)));
-      } else {
-        out.push_back(static_cast<std::byte>((7 << 5) | (offset >> 8)));
-        out.push_back(static_cast<std::byte>(length - 7));
-      }
-      out.push_back(static_cast<std::byte>(offset & 0xff));
-      i += best;
-    } else {
-      literal.push_back(in[i++]);
-      if (literal.size() == 32) flush();
-    }
-  }
-  flush();
-  return out;
-}
-
 template <typename T>
 void Append(Bytes* out, T value) {
   const auto* p = reinterpret_cast<const std::byte*>(&value);
@@ -125,7 +88,7 @@ Bytes PcdCompressed(const foothold::PointCloud& c) {
     for (const Eigen::Vector3f& p : c.points) Append(&raw, p[axis]);
   }
   for (const std::uint32_t rgba : c.rgba) Append(&raw, rgba);
-  const Bytes block = Lzf(raw);
+  const Bytes block = foothold::test::LzfCompressReference(raw);
   const std::string header = PcdHeader(c, "binary_compressed");
   Bytes out(reinterpret_cast<const std::byte*>(header.data()),
             reinterpret_cast<const std::byte*>(header.data() + header.size()));

@@ -9,24 +9,38 @@
 #include "foothold/common/error.h"
 
 namespace foothold {
-namespace {
 
 void ValidateSeedFitOptions(const SeedFitOptions& options) {
   RequireValue(std::isfinite(options.radius_m) && options.radius_m > 0.0, "radius_m",
                options.radius_m, "must be finite and > 0");
+  RequireValue(options.neighborhood_max_points >= 0, "neighborhood_max_points",
+               options.neighborhood_max_points, "must be >= 0");
   RequireValue(options.threads >= 0, "threads", options.threads, "must be >= 0");
   options.fit.Validate();
 }
 
-// The neighborhood's points in double (the fit's input).
-void GatherPoints(const PointCloud& cloud, const std::vector<std::size_t>& indices,
-                  std::vector<Eigen::Vector3d>* points_W) {
-  points_W->clear();
-  points_W->reserve(indices.size());
-  for (const std::size_t i : indices) points_W->push_back(cloud.points[i].cast<double>());
+SeedFit FitAtSeed(const PointCloud& cloud, const NeighborhoodIndex& index,
+                  const Eigen::Vector3d& seed_W, const SeedFitOptions& options) {
+  // Per-call buffers: a thread_local cache would save two allocations per seed but keep
+  // memory alive in every thread that ever called this.
+  std::vector<std::size_t> indices;
+  index.Radius(seed_W, options.radius_m, &indices);
+  const std::size_t n = indices.size();
+  const auto max_points = static_cast<std::size_t>(options.neighborhood_max_points);
+  const std::size_t m = max_points > 0 && n > max_points ? max_points : n;
+  std::vector<Eigen::Vector3d> points_W;
+  points_W.reserve(m);
+  for (std::size_t i = 0; i < m; ++i) {
+    const std::size_t k =
+        m == n ? i : static_cast<std::size_t>(static_cast<std::uint64_t>(i) * n / m);
+    points_W.push_back(cloud.points[indices[k]].cast<double>());
+  }
+  SeedFit out;
+  out.seed_W = seed_W;
+  out.num_points = n;
+  out.fit = FitPatch(points_W, options.fit);
+  return out;
 }
-
-}  // namespace
 
 std::vector<SeedFit> FitAtSeeds(const PointCloud& cloud, const NeighborhoodIndex& index,
                                 std::span<const Eigen::Vector3d> seeds_W,
@@ -40,16 +54,7 @@ std::vector<SeedFit> FitAtSeeds(const PointCloud& cloud, const NeighborhoodIndex
   }
   std::vector<SeedFit> fits(seeds_W.size());
   internal::ParallelFor(seeds_W.size(), options.threads, [&](std::size_t s) {
-    // Per-call buffers: a thread_local cache would save two allocations per seed but keep
-    // memory alive in every thread that ever called this.
-    std::vector<std::size_t> indices;
-    std::vector<Eigen::Vector3d> points_W;
-    index.Radius(seeds_W[s], options.radius_m, &indices);
-    GatherPoints(cloud, indices, &points_W);
-    SeedFit& out = fits[s];
-    out.seed_W = seeds_W[s];
-    out.num_points = indices.size();
-    out.fit = FitPatch(points_W, options.fit);
+    fits[s] = FitAtSeed(cloud, index, seeds_W[s], options);
   });
   return fits;
 }

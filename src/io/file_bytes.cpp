@@ -48,6 +48,11 @@ ByteBuffer ReadFileBytes(const std::filesystem::path& path) {
   return bytes;
 }
 
+std::string ReadFileText(const std::filesystem::path& path) {
+  const ByteBuffer bytes = ReadFileBytes(path);
+  return std::string(reinterpret_cast<const char*>(bytes.span().data()), bytes.size());
+}
+
 void WriteFileBytes(const std::filesystem::path& path, std::span<const std::byte> bytes) {
   const std::string name = path.string();
   File file(std::fopen(name.c_str(), "wb"));

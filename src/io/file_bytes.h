@@ -31,6 +31,10 @@ class ByteBuffer {
 ///     or cannot be read.
 ByteBuffer ReadFileBytes(const std::filesystem::path& path);
 
+/// The text of a regular file of at most kMaxCloudFileBytes (patch, map and config files).
+/// @throws foothold::ParseError as ReadFileBytes.
+std::string ReadFileText(const std::filesystem::path& path);
+
 /// Writes `bytes` to `path`, replacing it.
 /// @throws std::runtime_error naming the file if it cannot be written.
 void WriteFileBytes(const std::filesystem::path& path, std::span<const std::byte> bytes);

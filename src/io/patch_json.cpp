@@ -2,12 +2,12 @@
 
 #include <array>
 #include <cmath>
-#include <fstream>
-#include <sstream>
+#include <span>
 #include <stdexcept>
 #include <string>
 
 #include "foothold/common/error.h"
+#include "io/file_bytes.h"
 
 namespace foothold {
 namespace {
@@ -191,12 +191,7 @@ PatchFile ParsePatches(std::string_view text, std::string_view source) {
 }
 
 PatchFile ReadPatches(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) ThrowParse(path.string(), "cannot open the patch file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) ThrowParse(path.string(), "cannot read the patch file");
-  return ParsePatches(text.str(), path.string());
+  return ParsePatches(internal::ReadFileText(path), path.string());
 }
 
 std::string FormatPatches(const PatchFile& file) {
@@ -224,11 +219,7 @@ std::string FormatPatches(const PatchFile& file) {
 
 void WritePatches(const std::filesystem::path& path, const PatchFile& file) {
   const std::string text = FormatPatches(file);
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw std::runtime_error(path.string() + ": cannot open the patch file for writing");
-  out << text;
-  out.flush();
-  if (!out) throw std::runtime_error(path.string() + ": cannot write the patch file");
+  internal::WriteFileBytes(path, std::as_bytes(std::span<const char>(text)));
 }
 
 }  // namespace foothold

@@ -1,10 +1,8 @@
 #include "foothold/pipeline/config.h"
 
 #include <cmath>
-#include <fstream>
 #include <functional>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -13,6 +11,7 @@
 
 #include "foothold/common/error.h"
 #include "foothold/contact/foot_factory.h"
+#include "io/file_bytes.h"
 
 namespace foothold {
 namespace {
@@ -283,12 +282,7 @@ PipelineConfig ParsePipelineConfig(std::string_view text, std::string_view sourc
 }
 
 PipelineConfig ReadPipelineConfig(const std::filesystem::path& path, const PipelineOptions& base) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ParseError(path.string() + ": cannot open the config file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw ParseError(path.string() + ": cannot read the config file");
-  return ParsePipelineConfig(text.str(), path.string(), base);
+  return ParsePipelineConfig(internal::ReadFileText(path), path.string(), base);
 }
 
 }  // namespace foothold

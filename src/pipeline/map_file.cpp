@@ -1,11 +1,10 @@
 #include "foothold/pipeline/map_file.h"
 
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include "foothold/common/error.h"
+#include "io/file_bytes.h"
 
 namespace foothold {
 namespace {
@@ -56,13 +55,9 @@ MapFile MapFileFromJson(const nlohmann::json& json) {
 }
 
 MapFile ReadMapFile(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ParseError(path.string() + ": cannot open the map file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw ParseError(path.string() + ": cannot read the map file");
+  const std::string text = internal::ReadFileText(path);
   try {
-    return MapFileFromJson(nlohmann::json::parse(text.str()));
+    return MapFileFromJson(nlohmann::json::parse(text));
   } catch (const nlohmann::json::parse_error& e) {
     throw ParseError(path.string() + ": " + e.what());
   } catch (const std::invalid_argument& e) {

@@ -106,30 +106,6 @@ std::vector<Eigen::Vector3d> PickSeeds(const PointCloud& cloud, const Neighborho
   return seeds_W;
 }
 
-// Stage 3 for one seed: the neighborhood N(seed, r), subsampled to at most max_points points
-// (every floor(i n / max_points)-th in index order, the rule of FitOptions::max_points), and the
-// patch fitted and validated on them. Unlike FitAtSeeds, which fits on the subsample but bounds
-// and validates on every point, the whole FitPatch sees the subsample: the exact residual and
-// coverage are linear in the points and dominate the cost of a dense neighborhood.
-void FitSeed(const PointCloud& cloud, const NeighborhoodIndex& index, const Eigen::Vector3d& seed_W,
-             double radius_m, const FitOptions& options, SeedFit* out) {
-  std::vector<std::size_t> indices;
-  index.Radius(seed_W, radius_m, &indices);
-  const std::size_t n = indices.size();
-  const std::size_t max_points = static_cast<std::size_t>(options.max_points);
-  const std::size_t m = max_points > 0 && n > max_points ? max_points : n;
-  std::vector<Eigen::Vector3d> points_W;
-  points_W.reserve(m);
-  for (std::size_t i = 0; i < m; ++i) {
-    const std::size_t k =
-        m == n ? i : static_cast<std::size_t>(static_cast<std::uint64_t>(i) * n / m);
-    points_W.push_back(cloud.points[indices[k]].cast<double>());
-  }
-  out->seed_W = seed_W;
-  out->num_points = n;
-  out->fit = FitPatch(points_W, options);
-}
-
 // Stage 4 for one seed: slope, contact, positive residual and score.
 void AnalyzeSeed(const PointCloud& cloud, const NeighborhoodIndex& index, const Foot& foot,
                  const PipelineOptions& options, const Eigen::Vector3d& up_W, double reach_ball_m,
@@ -239,13 +215,19 @@ PipelineResult RunPipeline(const PointCloud& cloud, const Foot& foot,
   const std::vector<Eigen::Vector3d> seeds_W = PickSeeds(cloud, index, options);
   stage.Stop(&result.timings.seeds_s, &result.cpu_timings.seeds_s);
 
-  FitOptions fit_options = options.fit;
-  fit_options.viewpoint_W = result.viewpoint_W;
+  // Stage 3: the whole FitPatch sees each neighborhood subsampled to fit.max_points points
+  // (SeedFitOptions::neighborhood_max_points), not only the surface fit: the exact residual and
+  // the coverage are linear in the points and dominate the cost of a dense neighborhood.
+  SeedFitOptions fit_options;
+  fit_options.radius_m = radius_m;
+  fit_options.fit = options.fit;
+  fit_options.fit.viewpoint_W = result.viewpoint_W;
+  fit_options.neighborhood_max_points = options.fit.max_points;
   result.seeds.resize(seeds_W.size());
   {
     ProgressReporter report(progress, "fit", seeds_W.size());
     internal::ParallelFor(seeds_W.size(), options.threads, [&](std::size_t s) {
-      FitSeed(cloud, index, seeds_W[s], radius_m, fit_options, &result.seeds[s].fit);
+      result.seeds[s].fit = FitAtSeed(cloud, index, seeds_W[s], fit_options);
       report.Step();
     });
   }

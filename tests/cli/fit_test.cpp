@@ -78,8 +78,11 @@ TEST_F(FitCli, SpreadSeedsGivePatchRecordsThatContactReads) {
   const test::CommandResult c =
       test::RunCommand(std::string("'") + FOOTHOLD_CLI_PATH +
                        "' contact --foot rect:0.20x0.10 --patch " + Path("fit.json"));
-  ASSERT_NE(c.exit_code, 2) << c.err;
-  EXPECT_EQ(nlohmann::json::parse(c.out)["contacts"].size(), file.patches.size());
+  const nlohmann::json contacts = nlohmann::json::parse(c.out)["contacts"];
+  EXPECT_EQ(contacts.size(), file.patches.size());
+  bool any_contact = false;
+  for (const nlohmann::json& contact : contacts) any_contact |= !contact["contact"].is_null();
+  EXPECT_EQ(c.exit_code, any_contact ? 0 : 1) << c.err;
 }
 
 TEST_F(FitCli, TheSameArgumentsGiveTheSameOutputOnAnyThreadCount) {

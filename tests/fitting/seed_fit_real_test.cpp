@@ -7,7 +7,7 @@
 // farthest-point seeding picks early, and one coincident_points at 0000_cloud's (0, 0, 0)
 // invalid returns; most rejections are coverage at the cloud's edges and on rectangles, whose
 // corners a disk-shaped neighborhood cannot fill (coverage 0.70-0.74 on floors):
-//   tilted-steps 60, terrain_med 40, 0000_cloud 27, region_growing 21, table_scene 21, TUM 25.
+//   tilted-steps 57, terrain_med 39, 0000_cloud 27, region_growing 21, table_scene 21, TUM 25.
 #include <cmath>
 #include <string>
 #include <vector>

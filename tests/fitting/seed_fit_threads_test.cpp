@@ -1,8 +1,10 @@
 // FitAtSeeds on several threads gives the one-thread result bit for bit, and the parallel loop
 // under it hands out every index once and propagates exceptions. Run under ThreadSanitizer by
 // the test command (files named *_threads_test.cpp).
+#include <algorithm>
 #include <atomic>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -72,7 +74,8 @@ TEST(ParallelFor, TheFirstExceptionReachesTheCaller) {
 
 TEST(ParallelFor, ThreadCountResolution) {
   EXPECT_EQ(internal::ResolveThreadCount(3), 3);
-  EXPECT_GE(internal::ResolveThreadCount(0), 1);
+  EXPECT_EQ(internal::ResolveThreadCount(0),
+            std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
 }
 
 }  // namespace

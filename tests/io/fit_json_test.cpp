@@ -66,7 +66,7 @@ TEST(SeedFitToJson, AnAcceptedFitIsAPatchRecordWithItsValidation) {
 TEST(SeedFitToJson, ARejectedFitSaysWhichTestWithNullForTestsNotReached) {
   FitOptions options;
   options.viewpoint_W = {0.0, 0.0, 1.0};
-  options.max_residual_m = 1e-5;  // the ripple's RMS is ~7e-5 m
+  options.max_residual_m = 1e-5;  // below the 1e-4 m ripple
   const SeedFit seed_fit = FitOf(Bowl(1e-4), options);
   ASSERT_EQ(seed_fit.fit.rejection, PatchRejection::kResidual);
   const nlohmann::json j = SeedFitToJson(seed_fit);

@@ -13,6 +13,7 @@
 #include "foothold/view/html_view.h"
 #include "foothold/view/png_view.h"
 #include "pipeline/scene_cloud.h"
+#include "support/chromium.h"
 #include "support/run_command.h"
 #include "support/test_data.h"
 #include "view/read_png.h"
@@ -26,22 +27,6 @@ nlohmann::json SceneMap(const PointCloud& cloud) {
   options.seed_count = 60;
   options.threads = 0;
   return MapFileToJson(RunPipeline(cloud, *foot, options), *foot);
-}
-
-std::string Chromium() {
-  const test::CommandResult which = test::RunCommand("command -v chromium");
-  if (which.exit_code != 0 || which.out.empty()) return {};
-  return which.out.substr(0, which.out.find('\n'));
-}
-
-std::string ChromiumCommand(const std::string& chromium, const std::filesystem::path& dir,
-                            const std::string& action, const std::string& url) {
-  return "timeout 120 " + chromium +
-         " --headless=new --no-sandbox --disable-gpu --use-angle=swiftshader"
-         " --enable-unsafe-swiftshader --no-first-run --user-data-dir=" +
-         (dir / "profile").string() +
-         " --window-size=800,600 --virtual-time-budget=5000 --enable-logging=stderr --v=0 " +
-         action + " '" + url + "'";
 }
 
 TEST(PipelineView, PngShowsPatchesAndSoles) {
@@ -58,11 +43,7 @@ TEST(PipelineView, PngShowsPatchesAndSoles) {
 }
 
 TEST(PipelineView, HtmlLoadsInChromiumAndShowsTheFootholds) {
-  const std::string chromium = Chromium();
-  if (chromium.empty()) {
-    if (test::RealDataRequired()) FAIL() << "chromium is missing (run scripts/setup.sh)";
-    GTEST_SKIP() << "chromium not installed: run scripts/setup.sh";
-  }
+  FOOTHOLD_REQUIRE_CHROMIUM(chromium);
   const PointCloud& cloud = test::SceneScan(320, 240).cloud;
   const nlohmann::json map = SceneMap(cloud);
   const std::filesystem::path dir = test::MakeTempDir("pipeline_html");
@@ -70,7 +51,7 @@ TEST(PipelineView, HtmlLoadsInChromiumAndShowsTheFootholds) {
   const std::string url = "file://" + (dir / "map.html").string();
 
   const test::CommandResult dom =
-      test::RunCommand(ChromiumCommand(chromium, dir, "--dump-dom", url + "#select=0"));
+      test::RunCommand(test::ChromiumCommand(chromium, dir, "--dump-dom", url + "#select=0"));
   ASSERT_EQ(dom.exit_code, 0) << dom.err;
   EXPECT_NE(dom.out.find("<title>ok</title>"), std::string::npos) << "the page reported an error";
   EXPECT_EQ(dom.err.find("Uncaught"), std::string::npos) << dom.err;
@@ -84,7 +65,7 @@ TEST(PipelineView, HtmlLoadsInChromiumAndShowsTheFootholds) {
 
   const std::filesystem::path shot = dir / "shot.png";
   const test::CommandResult run =
-      test::RunCommand(ChromiumCommand(chromium, dir, "--screenshot=" + shot.string(), url));
+      test::RunCommand(test::ChromiumCommand(chromium, dir, "--screenshot=" + shot.string(), url));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const test::RgbaImage image = test::ReadPng(shot);
   ASSERT_TRUE(image.error.empty()) << image.error;

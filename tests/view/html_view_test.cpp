@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/chromium.h"
 #include "support/run_command.h"
 #include "support/test_data.h"
 #include "view/read_png.h"
@@ -128,30 +129,6 @@ TEST(HtmlView, BadInputThrows) {
   std::filesystem::remove_all(dir);
 }
 
-/// Headless Chromium with software WebGL, or empty when it is not installed.
-std::string Chromium() {
-  const test::CommandResult which = test::RunCommand("command -v chromium");
-  if (which.exit_code != 0 || which.out.empty()) return {};
-  return which.out.substr(0, which.out.find('\n'));
-}
-
-#define FOOTHOLD_REQUIRE_CHROMIUM(var)                                                    \
-  const std::string var = Chromium();                                                     \
-  if (var.empty()) {                                                                      \
-    if (test::RealDataRequired()) FAIL() << "chromium is missing (run scripts/setup.sh)"; \
-    GTEST_SKIP() << "chromium not installed: run scripts/setup.sh";                       \
-  }
-
-std::string ChromiumCommand(const std::string& chromium, const std::filesystem::path& dir,
-                            const std::string& action, const std::string& url) {
-  return "timeout 120 " + chromium +
-         " --headless=new --no-sandbox --disable-gpu --use-angle=swiftshader"
-         " --enable-unsafe-swiftshader --no-first-run --user-data-dir=" +
-         (dir / "profile").string() +
-         " --window-size=800,600 --virtual-time-budget=5000 --enable-logging=stderr --v=0 " +
-         action + " '" + url + "'";
-}
-
 std::string PageTitle(const std::string& dom) {
   const std::size_t begin = dom.find("<title>");
   const std::size_t end = dom.find("</title>");
@@ -167,7 +144,7 @@ TEST(HtmlViewInChromium, LoadsWithoutErrorsAndShowsPatchesAndSole) {
 
   // The DOM after loading, with patch 1's panel open ("#select=1", as a click would).
   const test::CommandResult dom =
-      test::RunCommand(ChromiumCommand(chromium, dir, "--dump-dom", url + "#select=1"));
+      test::RunCommand(test::ChromiumCommand(chromium, dir, "--dump-dom", url + "#select=1"));
   ASSERT_EQ(dom.exit_code, 0) << dom.err;
   EXPECT_EQ(PageTitle(dom.out), "ok") << "the page reported an error";
   EXPECT_EQ(dom.err.find("Uncaught"), std::string::npos) << dom.err;
@@ -181,7 +158,7 @@ TEST(HtmlViewInChromium, LoadsWithoutErrorsAndShowsPatchesAndSole) {
 
   const std::filesystem::path shot = dir / "shot.png";
   const test::CommandResult run =
-      test::RunCommand(ChromiumCommand(chromium, dir, "--screenshot=" + shot.string(), url));
+      test::RunCommand(test::ChromiumCommand(chromium, dir, "--screenshot=" + shot.string(), url));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const test::RgbaImage image = test::ReadPng(shot);
   ASSERT_TRUE(image.error.empty()) << image.error;
@@ -196,10 +173,11 @@ TEST(HtmlViewInChromium, LoadsWithoutErrorsAndShowsPatchesAndSole) {
   // Without the map, neither colour appears: they come from the patches and the sole.
   WriteHtmlView(dir / "bare.html", WavyCloud(), nullptr);
   const std::filesystem::path bare_shot = dir / "bare.png";
-  ASSERT_EQ(test::RunCommand(ChromiumCommand(chromium, dir, "--screenshot=" + bare_shot.string(),
+  ASSERT_EQ(
+      test::RunCommand(test::ChromiumCommand(chromium, dir, "--screenshot=" + bare_shot.string(),
                                              "file://" + (dir / "bare.html").string()))
-                .exit_code,
-            0);
+          .exit_code,
+      0);
   const test::RgbaImage bare = test::ReadPng(bare_shot);
   ASSERT_TRUE(bare.error.empty()) << bare.error;
   EXPECT_EQ(test::CountPixels(bare, test::IsPatchRed, 60, 60), 0);
@@ -223,7 +201,7 @@ TEST(HtmlViewInChromium, BrokenPatchesAreSkippedNotFatal) {
   const std::filesystem::path dir = test::MakeTempDir("html_view_chromium");
   WriteHtmlView(dir / "view.html", WavyCloud(), map);
   const test::CommandResult dom = test::RunCommand(
-      ChromiumCommand(chromium, dir, "--dump-dom", "file://" + (dir / "view.html").string()));
+      test::ChromiumCommand(chromium, dir, "--dump-dom", "file://" + (dir / "view.html").string()));
   ASSERT_EQ(dom.exit_code, 0) << dom.err;
   EXPECT_EQ(PageTitle(dom.out), "ok");
   EXPECT_NE(dom.out.find("2 patches (3 not drawn"), std::string::npos);

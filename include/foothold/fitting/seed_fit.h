@@ -33,10 +33,26 @@ struct SeedFitOptions {
   /// The fit of each neighborhood. Its viewpoint_W is used as given (the caller sets it, e.g.
   /// from PointCloud::sensor_origin).
   FitOptions fit;
+  /// At most this many neighborhood points go to FitPatch, >= 0 (0: all), the points
+  /// floor(i n / m) for i = 0 .. m - 1 in index order, so that the boundary and the validation
+  /// tests see only them too (FitOptions::max_points subsamples the surface fit alone). The
+  /// exact residual and the coverage are linear in the points and dominate the cost of a dense
+  /// neighborhood; the pipeline uses this.
+  int neighborhood_max_points = 0;
   /// Worker threads, >= 0; 0: std::thread::hardware_concurrency(). Every seed is fitted on its
   /// own, so the result does not depend on the number of threads (bit for bit).
   int threads = 1;
 };
+
+/// The fit at one seed (m, cloud frame): N(seed_W, radius_m) gathered with `index` (built over
+/// `cloud`), subsampled by neighborhood_max_points, and FitPatch. options.threads is not used.
+/// The caller validates: options as ValidateSeedFitOptions, a finite seed, the index's cloud.
+SeedFit FitAtSeed(const PointCloud& cloud, const NeighborhoodIndex& index,
+                  const Eigen::Vector3d& seed_W, const SeedFitOptions& options);
+
+/// @throws std::invalid_argument naming the option for radius_m not finite and > 0, a negative
+///     neighborhood_max_points or threads, or invalid fit options (FitOptions::Validate).
+void ValidateSeedFitOptions(const SeedFitOptions& options);
 
 /// The fit at each of `seeds_W` (m, cloud frame), in the order given. `index` must have been
 /// built over `cloud`.
