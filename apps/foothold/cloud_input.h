@@ -36,6 +36,9 @@ void WriteTextFile(const std::string& path, const std::string& text);
 CLI::Option* AddVector3Option(CLI::App* cmd, const std::string& name, std::vector<double>* value,
                               const std::string& description);
 
+/// The vector of an option added by AddVector3Option (three values).
+inline Eigen::Vector3d ToVector3(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
+
 /// Parses "x,y,z" (three finite numbers).
 /// @throws CLI::ValidationError naming `option` for anything else (a usage error).
 Eigen::Vector3d ParseVector3(std::string_view text, std::string_view option);

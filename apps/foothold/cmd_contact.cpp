@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cloud_input.h"
 #include "commands.h"
 #include "foothold/common/error.h"
 #include "foothold/contact/contact_analysis.h"
@@ -42,7 +43,7 @@ bool RunContact(const ContactArgs& args) {
   ContactQuery query;
   query.yaw_rad = args.yaw;
   if (!args.heading.empty()) {
-    query.heading_W = Eigen::Vector3d(args.heading[0], args.heading[1], args.heading[2]);
+    query.heading_W = ToVector3(args.heading);
   }
   if (!args.offset.empty()) query.offset_L = Eigen::Vector2d(args.offset[0], args.offset[1]);
   query.contact_tolerance_m = args.tolerance;
@@ -81,10 +82,8 @@ void RegisterContact(CLI::App& app) {
   cmd->add_option("--yaw", args->yaw,
                   "Yaw of the foot about the patch normal (rad); default: the valid yaw nearest "
                   "the heading");
-  cmd->add_option("--heading", args->heading,
-                  "Preferred heading, a world direction x,y,z; default: the patch's x axis")
-      ->delimiter(',')
-      ->expected(3);
+  AddVector3Option(cmd, "--heading", &args->heading,
+                   "Preferred heading, a world direction x,y,z; default: the patch's x axis");
   cmd->add_option("--offset", args->offset,
                   "Sole centre in the patch's xy plane, x,y (m); default 0,0")
       ->delimiter(',')

@@ -74,9 +74,7 @@ void RunFit(const FitArgs& args) {
   FitOptions& fit = options.fit;
   fit.surface = SurfaceChoiceFromString(args.surface, "--surface");
   fit.plane_boundary = BoundaryTypeFromString(args.boundary, "--boundary");
-  fit.viewpoint_W = args.viewpoint.empty()
-                        ? cloud.sensor_origin
-                        : Eigen::Vector3d(args.viewpoint[0], args.viewpoint[1], args.viewpoint[2]);
+  fit.viewpoint_W = args.viewpoint.empty() ? cloud.sensor_origin : ToVector3(args.viewpoint);
   fit.max_residual_m = args.max_residual;
   fit.min_coverage = args.min_coverage;
   fit.min_points = args.min_points;

@@ -58,8 +58,6 @@ struct RunArgs {
   CLI::Option* threads_option = nullptr;
 };
 
-Eigen::Vector3d ToVector(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
-
 // A one-line progress bar on stderr, redrawn when its percentage changes.
 class ProgressBar {
  public:
@@ -109,9 +107,9 @@ PipelineConfig Options(const RunArgs& args) {
   }
   if (args.random_seed_option->count() > 0) o.random_seed = args.random_seed;
   if (args.radius_option->count() > 0) o.radius_m = args.radius;
-  if (!args.up.empty()) o.up_W = ToVector(args.up);
-  if (!args.heading.empty()) o.heading_W = ToVector(args.heading);
-  if (!args.viewpoint.empty()) o.viewpoint_W = ToVector(args.viewpoint);
+  if (!args.up.empty()) o.up_W = ToVector3(args.up);
+  if (!args.heading.empty()) o.heading_W = ToVector3(args.heading);
+  if (!args.viewpoint.empty()) o.viewpoint_W = ToVector3(args.viewpoint);
   if (args.max_slope_option->count() > 0) o.max_slope_deg = args.max_slope;
   if (args.cell_size_option->count() > 0) o.cell_size_m = args.cell_size;
   if (args.threads_option->count() > 0) o.threads = args.threads;
