@@ -544,6 +544,131 @@ class PatchMap:
     @staticmethod
     def from_json(json: _Json) -> PatchMap: ...
 
+# ---- pipeline ----
+class SeedMethod(enum.Enum):
+    spread = ...
+    salient = ...
+
+class ScoreOptions:
+    def __init__(self, **fields: Any) -> None: ...
+    positive_residual_scale_m: float
+    margin_scale_m: float
+    unstable_factor: float
+    def validate(self) -> None: ...
+
+DEFAULT_PIPELINE_MAX_POINTS: int
+def default_pipeline_fit_options() -> FitOptions: ...
+
+class PipelineOptions:
+    def __init__(self, **fields: Any) -> None: ...
+    @property
+    def seed_points_W(self) -> _F64: ...
+    @seed_points_W.setter
+    def seed_points_W(self, points: npt.ArrayLike) -> None: ...
+    seed_count: int
+    seed_method: SeedMethod
+    spread_candidates: int
+    salient_normal_radius_m: float
+    random_seed: int
+    radius_m: float
+    fit: FitOptions
+    viewpoint_W: Optional[_F64]
+    up_W: _F64
+    max_slope_deg: float
+    heading_W: Optional[_F64]
+    contact_tolerance_m: float
+    residual_threshold_m: float
+    residual_reach_m: float
+    score: ScoreOptions
+    cell_size_m: float
+    threads: int
+    def validate(self) -> None: ...
+
+class PipelineConfig:
+    def __init__(self) -> None: ...
+    foot: Optional[str]
+    options: PipelineOptions
+
+def parse_pipeline_config(text: str, source: str = "<string>",
+                          base: PipelineOptions = ...) -> PipelineConfig: ...
+def read_pipeline_config(path: _Path, base: PipelineOptions = ...) -> PipelineConfig: ...
+
+class SeedFit:
+    seed_W: _F64
+    num_points: int
+    fit: PatchFit
+    def to_json(self) -> dict[str, Any]: ...
+
+class SeedFitOptions:
+    def __init__(self, **fields: Any) -> None: ...
+    radius_m: float
+    fit: FitOptions
+    neighborhood_max_points: int
+    threads: int
+    def validate(self) -> None: ...
+
+_Cloud = Union[PointCloud, npt.ArrayLike]
+
+def fit_at_seeds(cloud: _Cloud, index: NeighborhoodIndex, seeds_W: npt.ArrayLike,
+                 options: SeedFitOptions = ...) -> list[SeedFit]: ...
+def fit_whole_cloud(cloud: _Cloud, options: FitOptions = ...) -> SeedFit: ...
+
+class SeedOutcome(enum.Enum):
+    foothold = ...
+    no_patch = ...
+    rejected = ...
+    too_steep = ...
+    no_contact = ...
+
+class FootholdScore:
+    positive_residual: float
+    stability: float
+    slope: float
+    fit: float
+    score: float
+
+def score_foothold(positive_residual_m: float, stable: bool, margin_m: float, slope_rad: float,
+                   max_slope_rad: float, fit_rms_m: float, max_residual_m: float,
+                   options: ScoreOptions = ...) -> FootholdScore: ...
+
+class SeedResult:
+    fit: SeedFit
+    outcome: SeedOutcome
+    slope_rad: float
+    contact: Optional[ContactAnalysis]
+    score: Optional[FootholdScore]
+    map_index: Optional[int]
+
+class PipelineTimings:
+    index_s: float
+    seeds_s: float
+    fit_s: float
+    contact_s: float
+    map_s: float
+    total_s: float
+
+class PipelineResult:
+    map: PatchMap
+    seeds: list[SeedResult]
+    radius_m: float
+    viewpoint_W: _F64
+    timings: PipelineTimings
+    cpu_timings: PipelineTimings
+    def to_json(self, foot: Foot) -> dict[str, Any]: ...
+    def to_json_text(self, foot: Foot) -> str: ...
+
+def run_pipeline(cloud: _Cloud, foot: Foot, options: PipelineOptions = ...) -> PipelineResult: ...
+
+class MapFile:
+    foot: str
+    map: PatchMap
+    extra: dict[str, Any]
+    @staticmethod
+    def from_json(json: _Json) -> MapFile: ...
+
+def read_map_file(path: _Path) -> MapFile: ...
+def write_map_file(path: _Path, result: PipelineResult, foot: Foot) -> None: ...
+
 # ---- view ----
 def write_png_view(path: _Path, cloud: PointCloud, map: Optional[_Json] = None,
                    width: int = 960, height: int = 720) -> None: ...

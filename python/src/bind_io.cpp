@@ -22,31 +22,6 @@
 namespace foothold::python {
 namespace {
 
-using ColourArray = py::array_t<std::uint32_t, py::array::c_style | py::array::forcecast>;
-
-// A cloud from an (N, 3) or (H, W, 3) array (one copy into the cloud's own storage).
-PointCloud CloudFromArray(const FloatArray& points, const std::optional<ColourArray>& rgba) {
-  RequireValue(points.ndim() == 2 || points.ndim() == 3, "points.ndim", points.ndim(),
-               "must be 2 (N, 3) or 3 (H, W, 3)");
-  const std::span<const Eigen::Vector3f> view = PointsView(points, "points");
-  PointCloud cloud;
-  cloud.points.assign(view.begin(), view.end());
-  if (points.ndim() == 3) {
-    cloud.width = static_cast<std::uint32_t>(points.shape(1));
-    cloud.height = static_cast<std::uint32_t>(points.shape(0));
-  } else {
-    cloud.width = static_cast<std::uint32_t>(view.size());
-    cloud.height = 1;
-  }
-  cloud.fields = {{"x", 'F', 4, 1}, {"y", 'F', 4, 1}, {"z", 'F', 4, 1}};
-  if (rgba) {
-    cloud.rgba.assign(rgba->data(), rgba->data() + rgba->size());
-    cloud.fields.push_back({"rgba", 'U', 4, 1});
-  }
-  ValidatePointCloud(cloud);
-  return cloud;
-}
-
 Eigen::Vector4d Wxyz(const Eigen::Quaterniond& q) { return {q.w(), q.x(), q.y(), q.z()}; }
 
 // Writable views into a cloud's storage, kept alive by the cloud's Python object `self`.
@@ -91,7 +66,10 @@ void BindIo(py::module_& m) {
       "`points` and `points_grid` are writable float32 views of the cloud's own memory (no "
       "copy); they keep the cloud alive. The number of points is fixed once the cloud exists, "
       "so a view never dangles.")
-      .def(py::init(&CloudFromArray), py::arg("points"), py::arg("rgba") = py::none(),
+      .def(py::init([](const FloatArray& points, const std::optional<ColourArray>& rgba) {
+             return CloudFromArray(points, rgba, "points");
+           }),
+           py::arg("points"), py::arg("rgba") = py::none(),
            "A cloud of a copy of `points`: (N, 3) gives an unorganized cloud (width N, height 1), "
            "(H, W, 3) an organized one (width W, height H). rgba: optional (N,) uint32 colours "
            "packed 0xAARRGGBB. Fields x y z (and rgba); no viewpoint.")

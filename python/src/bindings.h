@@ -12,6 +12,7 @@ void BindIo(pybind11::module_& m);        // bind_io.cpp: PointCloud, cloud and 
 void BindFitting(pybind11::module_& m);   // bind_fitting.cpp: options, fits, neighborhoods
 void BindContact(pybind11::module_& m);   // bind_contact.cpp: feet and the contact analysis
 void BindMap(pybind11::module_& m);       // bind_map.cpp: PatchMap
+void BindPipeline(pybind11::module_& m);  // bind_pipeline.cpp: options, config, seed fits, runs
 void BindView(pybind11::module_& m);      // bind_view.cpp: PNG and HTML pictures
 
 }  // namespace foothold::python

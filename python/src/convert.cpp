@@ -45,6 +45,41 @@ std::span<const Eigen::Vector3f> PointsView(const FloatArray& array, std::string
   return View<float>(array, name);
 }
 
+PointCloud CloudFromArray(const FloatArray& points, const std::optional<ColourArray>& rgba,
+                          std::string_view name) {
+  RequireValue(points.ndim() == 2 || points.ndim() == 3, std::string(name) + ".ndim", points.ndim(),
+               "must be 2 (N, 3) or 3 (H, W, 3)");
+  const std::span<const Eigen::Vector3f> view = PointsView(points, name);
+  PointCloud cloud;
+  cloud.points.assign(view.begin(), view.end());
+  if (points.ndim() == 3) {
+    cloud.width = static_cast<std::uint32_t>(points.shape(1));
+    cloud.height = static_cast<std::uint32_t>(points.shape(0));
+  } else {
+    cloud.width = static_cast<std::uint32_t>(view.size());
+    cloud.height = 1;
+  }
+  cloud.fields = {{"x", 'F', 4, 1}, {"y", 'F', 4, 1}, {"z", 'F', 4, 1}};
+  if (rgba) {
+    cloud.rgba.assign(rgba->data(), rgba->data() + rgba->size());
+    cloud.fields.push_back({"rgba", 'U', 4, 1});
+  }
+  ValidatePointCloud(cloud);
+  return cloud;
+}
+
+const PointCloud& CloudArgument(const py::object& cloud, std::string_view name,
+                                PointCloud* storage) {
+  if (py::isinstance<PointCloud>(cloud)) return cloud.cast<const PointCloud&>();
+  const FloatArray points = FloatArray::ensure(cloud);
+  if (!points) {
+    ThrowInvalid(name, py::str(py::type::of(cloud).attr("__name__")).cast<std::string>(),
+                 "must be a foothold.PointCloud or an (N, 3) or (H, W, 3) array of points (m)");
+  }
+  *storage = CloudFromArray(points, std::nullopt, name);
+  return *storage;
+}
+
 py::array_t<double> ToArray(std::vector<Eigen::Vector3d>&& points) {
   return TakeOver<3>(std::move(points));
 }

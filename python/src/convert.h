@@ -4,6 +4,8 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <optional>
 #include <span>
 #include <string_view>
 #include <utility>
@@ -14,6 +16,8 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "foothold/io/point_cloud.h"
+
 namespace foothold::python {
 
 namespace py = pybind11;
@@ -23,11 +27,28 @@ using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecas
 /// A C-contiguous float32 array, likewise.
 using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>;
 
+/// A C-contiguous uint32 array, likewise (colours packed 0xAARRGGBB).
+using ColourArray = py::array_t<std::uint32_t, py::array::c_style | py::array::forcecast>;
+
 /// The points of an (N, 3) or (H, W, 3) array (any shape whose last axis is 3) as a span over
 /// the array's own memory: no copy. The span is valid while `array` lives.
 /// @throws std::invalid_argument naming `name` for another shape.
 std::span<const Eigen::Vector3d> PointsView(const DoubleArray& array, std::string_view name);
 std::span<const Eigen::Vector3f> PointsView(const FloatArray& array, std::string_view name);
+
+/// A cloud of a copy of an (N, 3) array (unorganized: width N, height 1) or an (H, W, 3) array
+/// (organized: width W, height H), with optional (N,) colours; fields x y z (and rgba), no
+/// viewpoint. @throws std::invalid_argument naming `name` for another shape, or colours that
+///     are not one per point.
+PointCloud CloudFromArray(const FloatArray& points, const std::optional<ColourArray>& rgba,
+                          std::string_view name);
+
+/// The cloud a Python argument names: a foothold.PointCloud itself (no copy), or the cloud of
+/// an (N, 3) or (H, W, 3) array-like (CloudFromArray, stored in `storage`). The reference is
+/// valid while `cloud` and `storage` live.
+/// @throws std::invalid_argument naming `name` for anything else.
+const PointCloud& CloudArgument(const py::object& cloud, std::string_view name,
+                                PointCloud* storage);
 
 /// An (N, 3) float64 array that takes over `points` (moved to the heap, freed with the array):
 /// no copy of the points.

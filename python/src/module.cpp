@@ -25,5 +25,6 @@ PYBIND11_MODULE(_foothold, m) {
   foothold::python::BindFitting(m);
   foothold::python::BindContact(m);
   foothold::python::BindMap(m);
+  foothold::python::BindPipeline(m);
   foothold::python::BindView(m);
 }
