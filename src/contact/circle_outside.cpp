@@ -18,23 +18,60 @@ constexpr double kTouch = 16.0 * kEps;
 // the arc  (theta - h, theta + h),  h = acos(c / R) = 2 atan2(sqrt(R - c), sqrt(R + c)), with
 // R - c and R + c formed without cancellation where possible.
 
+// Scales a double-double by 2^k (exact unless it underflows).
+DoubleDouble Scaled(const DoubleDouble& x, int k) {
+  return {std::ldexp(x.hi, k), std::ldexp(x.lo, k)};
+}
+
+// r^2 2^(2k) to double-double precision, for r_scaled = r 2^k: the given r2 = r^2 scaled where it
+// neither overflowed nor lost digits to underflow, else r_scaled^2.
+DoubleDouble ScaledSquare(const DoubleDouble& r2, double r_scaled, int k) {
+  if (std::isfinite(r2.hi) && r2.hi >= 0x1p-916) return Scaled(r2, 2 * k);
+  return TwoProduct(r_scaled, r_scaled);
+}
+
 // Polygon edge from vertex v to vertex w, inside to its left. With e = w - v and
 // n = (e_y, -e_x) / |e| the unit outward normal, the point u = o + r (cos psi, sin psi) is
 // outside when r cos(psi - theta_n) > c, where c = Cross(v - o, e) / |e| = (distance of the
 // line) - n . o is the offset's signed clearance from the line through the two vertices. c is
 // formed to double-double precision, so that r - c is exact to about eps r even for a small
 // foot far from the patch origin.
-void AddEdgeArc(OutsideArcs& out, const Eigen::Vector2d& v, const Eigen::Vector2d& w,
-                const Eigen::Vector2d& o, double r, const DoubleDouble& r2) {
-  const DoubleDouble ex = TwoSum(w.x(), -v.x());
-  const DoubleDouble ey = TwoSum(w.y(), -v.y());
+//
+// The arc depends only on the direction of e and on r and c up to a common scale, so each is
+// scaled by a power of two (exactly): e to a largest component in [1/2, 1), then r and c to a
+// larger one in [1, 2). The squares below thus neither overflow nor, where r and c are close,
+// underflow, whatever the sizes (found by fuzz/contact_fuzzer.cpp: an edge longer than 1e154 m
+// overflowed |e|^2, and the edge was skipped). Lengths above 2^1020 m are first scaled down so
+// that the differences cannot overflow.
+void AddEdgeArc(OutsideArcs& out, Eigen::Vector2d v, Eigen::Vector2d w, Eigen::Vector2d o, double r,
+                DoubleDouble r2) {
+  const double largest =
+      std::max({v.cwiseAbs().maxCoeff(), w.cwiseAbs().maxCoeff(), o.cwiseAbs().maxCoeff(), r});
+  if (largest > 0x1p1020) {
+    const int k = 1020 - std::ilogb(largest);
+    v *= std::ldexp(1.0, k);
+    w *= std::ldexp(1.0, k);
+    o *= std::ldexp(1.0, k);
+    r = std::ldexp(r, k);
+    r2 = ScaledSquare(r2, r, k);
+  }
+  const DoubleDouble ex_m = TwoSum(w.x(), -v.x());
+  const DoubleDouble ey_m = TwoSum(w.y(), -v.y());
+  const int ke = -1 - std::ilogb(std::max(std::abs(ex_m.hi), std::abs(ey_m.hi)));
+  const DoubleDouble ex = Scaled(ex_m, ke);
+  const DoubleDouble ey = Scaled(ey_m, ke);
   const DoubleDouble dx = TwoSum(v.x(), -o.x());
   const DoubleDouble dy = TwoSum(v.y(), -o.y());
   // Cross(d, e) = dx ey - dy ex; the lo * lo terms are below double-double precision.
-  const DoubleDouble cross = Add(Add(TwoProduct(dx.hi, ey.hi), TwoProduct(-dy.hi, ex.hi)),
-                                 dx.hi * ey.lo + dx.lo * ey.hi - dy.hi * ex.lo - dy.lo * ex.hi);
+  const DoubleDouble cross_m = Add(Add(TwoProduct(dx.hi, ey.hi), TwoProduct(-dy.hi, ex.hi)),
+                                   dx.hi * ey.lo + dx.lo * ey.hi - dy.hi * ex.lo - dy.lo * ex.hi);
   const DoubleDouble e2 = Add(Square(ex), Square(ey));  // |e|^2
   const double length = std::sqrt(e2.value());
+  // r and c (= cross / |e|, |e| in [1/2, 2)) scaled to a larger one in [1, 2).
+  const int kc = -std::ilogb(std::max(r, std::abs(cross_m.hi / length)));
+  const DoubleDouble cross = Scaled(cross_m, kc);
+  r = std::ldexp(r, kc);
+  r2 = ScaledSquare(r2, r, kc);
   const double c_hi = cross.hi / length;
   const double c_lo = (std::fma(-c_hi, length, cross.hi) + cross.lo) / length;
   // excess = r - c (how far the circle reaches past the line) and depth = r + c (how far it
@@ -477,30 +514,38 @@ void OutsideArcs::Add(double start, double length) {
 
 OutsideArcs CircleOutsideArcs(const Boundary& boundary, const Eigen::Vector2d& center_m,
                               double radius_m, const DoubleDouble& radius_squared_m2) {
-  const DoubleDouble& r2 = radius_squared_m2;
   OutsideArcs out;
   const auto d = boundary.parameters();
-  switch (boundary.type()) {
-    case BoundaryType::kCircle:
-      AddCircleBoundaryArc(out, d[0], center_m, radius_m, r2);
-      break;
-    case BoundaryType::kEllipse:
-      if (d[0] == d[1]) {
-        AddCircleBoundaryArc(out, d[0], center_m, radius_m, r2);
-      } else if (center_m.x() == 0.0 && center_m.y() == 0.0) {
-        AddCenteredEllipseArcs(out, d[0], d[1], radius_m, r2);
-      } else {
-        EllipseCrossings(d[0], d[1], center_m, radius_m, r2).AddArcs(out);
-      }
-      break;
-    case BoundaryType::kRectangle:
-    case BoundaryType::kQuad: {
-      const std::array<Eigen::Vector2d, 4> v = PolygonVertices(boundary);
-      for (std::size_t i = 0; i < 4 && !out.all; ++i) {
-        AddEdgeArc(out, v[i], v[(i + 1) % 4], center_m, radius_m, r2);
-      }
-      break;
+  if (boundary.type() == BoundaryType::kRectangle || boundary.type() == BoundaryType::kQuad) {
+    const std::array<Eigen::Vector2d, 4> v = PolygonVertices(boundary);
+    for (std::size_t i = 0; i < 4 && !out.all; ++i) {
+      AddEdgeArc(out, v[i], v[(i + 1) % 4], center_m, radius_m, radius_squared_m2);
     }
+    return out;
+  }
+  // The arcs of circles and ellipses depend on the lengths only up to a common scale: where the
+  // largest is above 2^500 m or below 2^-500 m, they are scaled by a power of two (exactly, but
+  // for lengths 2^-1000 times smaller) to a largest in [1, 2), so that their squares neither
+  // overflow nor underflow.
+  const double largest = std::max({std::abs(center_m.x()), std::abs(center_m.y()), radius_m, d[0],
+                                   boundary.type() == BoundaryType::kEllipse ? d[1] : 0.0});
+  const int k = largest > 0x1p500 || largest < 0x1p-500 ? -std::ilogb(largest) : 0;
+  const double s = std::ldexp(1.0, k);
+  const double a = d[0] * s;
+  const Eigen::Vector2d o = center_m * s;
+  const double r = radius_m * s;
+  const DoubleDouble r2 = ScaledSquare(radius_squared_m2, r, k);
+  if (boundary.type() == BoundaryType::kCircle) {
+    AddCircleBoundaryArc(out, a, o, r, r2);
+    return out;
+  }
+  const double b = d[1] * s;
+  if (a == b) {
+    AddCircleBoundaryArc(out, a, o, r, r2);
+  } else if (o.x() == 0.0 && o.y() == 0.0) {
+    AddCenteredEllipseArcs(out, a, b, r, r2);
+  } else {
+    EllipseCrossings(a, b, o, r, r2).AddArcs(out);
   }
   return out;
 }

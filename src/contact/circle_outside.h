@@ -46,7 +46,9 @@ struct OutsideArcs {
 /// from being rounded twice. A circle that reaches the boundary only tangentially (its excursion
 /// past, or its depth inside, is within 16 machine epsilons of the lengths involved) is treated
 /// as touching exactly: touching from inside forbids nothing, touching from outside leaves only
-/// the touching angle (an arc of length 2 pi). Lengths between about 1e-150 and 1e150 m.
+/// the touching angle (an arc of length 2 pi). Polygons and circles: lengths of any size (each
+/// arc is computed at its own scale); ellipses off the origin: lengths between about 1e-150 and
+/// 1e150 m.
 OutsideArcs CircleOutsideArcs(const Boundary& boundary, const Eigen::Vector2d& center_m,
                               double radius_m, const DoubleDouble& radius_squared_m2);
 

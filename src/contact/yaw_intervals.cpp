@@ -78,10 +78,10 @@ std::vector<YawInterval> RectangleYawIntervals(const Boundary& boundary, double 
   // Opposite corners are 2 rho apart with the offset halfway, and all lie in the boundary's
   // circumscribed disk (radius R about the origin): a fit needs rho <= R and |offset| <= R. The
   // margin leaves exact touches (a foot the size of a rectangle boundary) to the computation.
-  // Past here every length is at most about R, so nothing below over- or underflows.
+  // Past here every length is at most about R (internal::CircleOutsideArcs handles any R).
   const double reach =
       boundary.CircumscribedRadius() * (1.0 + 64.0 * std::numeric_limits<double>::epsilon());
-  if (rho > reach || offset.norm() > reach) return {};
+  if (rho > reach || std::hypot(offset.x(), offset.y()) > reach) return {};
 
   const internal::DoubleDouble rho2 =
       internal::Add(internal::TwoProduct(hx, hx), internal::TwoProduct(hy, hy));

@@ -577,6 +577,51 @@ TEST(RectangleYawIntervals, EllipsesBeyondTheDoubleRangeReturn) {
   }
 }
 
+// Found by fuzz/contact_fuzzer.cpp: an edge longer than about 1e154 m overflowed its squared
+// length and was skipped, so a foot 627 km beyond the 0.26 m wide side of a 3e195 m rectangle
+// fitted at every yaw (and its contact then threw). Arcs are now computed at the scale of the
+// boundary and of the foot, so a boundary of any size gives the yaws of the same shape at 1 m.
+TEST(RectangleYawIntervals, BoundariesBeyondTheDoubleRangeGiveTheYawsOfTheirShape) {
+  EXPECT_TRUE(RectangleYawIntervals(Boundary::Rectangle(1.4917570145498251e195, 0.25708), 5e-10,
+                                    5e-10, {1e-9, 627300})
+                  .empty());
+  const double hx = 0.3;
+  const double hy = 0.2;
+  struct Case {
+    std::vector<double> d;  // a boundary of about 1 m
+    BoundaryType type;
+    Eigen::Vector2d offset;  // where the foot fits at some yaws only
+  };
+  const Case cases[] = {
+      {{1.0, 0.5}, BoundaryType::kRectangle, {0.6, 0.3}},
+      {{1.0, 0.9, 1.1, 0.8, 0.6}, BoundaryType::kQuad, {0.1, 0.25}},
+      {{1.0}, BoundaryType::kCircle, {0.6, 0.4}},
+      {{1.0, 0.5}, BoundaryType::kEllipse, {0.5, 0.1}},
+  };
+  for (const Case& c : cases) {
+    const std::vector<YawInterval> unit =
+        RectangleYawIntervals(Boundary::FromParameters(c.type, c.d), hx, hy, c.offset);
+    ASSERT_FALSE(unit.empty()) << ToString(c.type);
+    ASSERT_NE(unit.front().hi - unit.front().lo, kTwoPi) << ToString(c.type);
+    for (const int k : {-600, 600, 1020}) {
+      const double s = std::ldexp(1.0, k);
+      std::vector<double> d = c.d;
+      for (std::size_t i = 0; i < d.size(); ++i) {
+        if (c.type != BoundaryType::kQuad || i < 4) d[i] *= s;
+      }
+      const Boundary b = Boundary::FromParameters(c.type, d);
+      const std::vector<YawInterval> scaled =
+          RectangleYawIntervals(b, hx * s, hy * s, c.offset * s);
+      SCOPED_TRACE(Describe(b, hx * s, hy * s, c.offset * s));
+      ASSERT_EQ(scaled.size(), unit.size()) << Describe(scaled);
+      for (std::size_t i = 0; i < unit.size(); ++i) {
+        EXPECT_NEAR(scaled[i].lo, unit[i].lo, 1e-12);
+        EXPECT_NEAR(scaled[i].hi, unit[i].hi, 1e-12);
+      }
+    }
+  }
+}
+
 TEST(RectangleYawIntervals, RejectsBadInput) {
   const Boundary b = Boundary::Circle(1.0);
   const double nan = std::numeric_limits<double>::quiet_NaN();
