@@ -1,20 +1,26 @@
-// include/foothold/pcl/point_cloud_pcl.h: PCL clouds to and from foothold clouds, and fitting
-// straight from a PCL cloud, on synthetic clouds and on the real clouds as pcl::io::loadPCDFile
-// reads them (against foothold's own reader).
+// include/foothold/pcl/point_cloud_pcl.h: PCL clouds to and from foothold clouds, fitting and the
+// pipeline straight from a PCL cloud, on synthetic clouds and on the real clouds as
+// pcl::io::loadPCDFile reads them (against foothold's own reader and the foothold cloud path).
 #include "foothold/pcl/point_cloud_pcl.h"
 
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
+#include <optional>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 #include <pcl/io/pcd_io.h>
 
+#include "foothold/contact/foot_factory.h"
 #include "foothold/fitting/neighborhood.h"
+#include "foothold/io/fit_json.h"
 #include "foothold/io/pcd.h"
+#include "foothold/pipeline/map_file.h"
 #include "support/test_data.h"
 
 namespace foothold {
@@ -103,6 +109,81 @@ TEST(PointCloudPcl, BadCloudsFailCleanly) {
   EXPECT_THROW(FitPatch(good, pcl::Indices{-1}), std::invalid_argument);
 }
 
+// A level 0.8 x 0.6 m floor (z = 0, 1 cm grid) as an organized cloud with a hole of NaN points,
+// seen from a viewpoint that float holds exactly.
+PointCloud OrganizedFloor() {
+  PointCloud cloud;
+  cloud.width = 81;
+  cloud.height = 61;
+  for (std::uint32_t row = 0; row < cloud.height; ++row) {
+    for (std::uint32_t col = 0; col < cloud.width; ++col) {
+      const bool hole = row >= 20 && row < 26 && col >= 30 && col < 40;
+      cloud.points.push_back(hole ? Eigen::Vector3f(kNaN, kNaN, kNaN)
+                                  : Eigen::Vector3f(0.01f * static_cast<float>(col),
+                                                    0.01f * static_cast<float>(row), 0.0f));
+    }
+  }
+  cloud.sensor_origin = Eigen::Vector3d(0.5, 0.25, 2.0);
+  cloud.has_viewpoint = true;
+  cloud.fields = {{"x", 'F', 4, 1}, {"y", 'F', 4, 1}, {"z", 'F', 4, 1}};
+  return cloud;
+}
+
+TEST(PointCloudPcl, PipelineOnAPclCloudIsThePipelineOnItsCloud) {
+  const PointCloud cloud = OrganizedFloor();
+  const pcl::PointCloud<pcl::PointXYZ> cloud_pcl = ToPcl(cloud);
+  const std::unique_ptr<Foot> foot = ParseFoot("rect:0.20x0.10");
+  PipelineOptions options;
+  options.seed_count = 40;
+  options.threads = 2;
+  const PipelineResult expected = RunPipeline(cloud, *foot, options);
+  const PipelineResult actual = RunPipeline(cloud_pcl, *foot, options);
+  EXPECT_EQ(MapFileToJson(actual, *foot), MapFileToJson(expected, *foot));
+  // The viewpoint came from sensor_origin_; every foothold is on the floor.
+  EXPECT_EQ(actual.viewpoint_W, Eigen::Vector3d(0.5, 0.25, 2.0));
+  ASSERT_FALSE(actual.map.patches().empty());
+  for (const MapPatch& patch : actual.map.patches()) {
+    EXPECT_NEAR(patch.p_W.z(), 0.0, 1e-6);
+    EXPECT_GT(patch.score, 0.99);
+  }
+  // Seeds given as PCL indices.
+  options.seed_points_W = GatherPoints(cloud_pcl, pcl::Indices{0, 2000, 4940});
+  const PipelineResult seeded = RunPipeline(cloud_pcl, *foot, options);
+  ASSERT_EQ(seeded.seeds.size(), 3u);
+  EXPECT_EQ(seeded.seeds[1].fit.seed_W, cloud.points[2000].cast<double>());
+  EXPECT_EQ(MapFileToJson(seeded, *foot), MapFileToJson(RunPipeline(cloud, *foot, options), *foot));
+}
+
+TEST(PointCloudPcl, FitAtSeedIndicesIsFitAtTheirPoints) {
+  const PointCloud cloud = OrganizedFloor();
+  const pcl::PointCloud<pcl::PointXYZ> cloud_pcl = ToPcl(cloud);
+  SeedFitOptions options;
+  options.radius_m = 0.1;
+  options.fit.viewpoint_W = cloud.sensor_origin;
+  const pcl::Indices seeds = {0, 1234, 2500, 4940};
+  std::vector<Eigen::Vector3d> seeds_W;
+  for (pcl::index_t i : seeds)
+    seeds_W.push_back(cloud.points[static_cast<std::size_t>(i)].cast<double>());
+  const std::vector<SeedFit> expected =
+      FitAtSeeds(cloud, NeighborhoodIndex(cloud), seeds_W, options);
+  const std::vector<SeedFit> actual = FitAtSeeds(cloud_pcl, seeds, options);
+  ASSERT_EQ(actual.size(), seeds.size());
+  int accepted = 0;
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    EXPECT_EQ(SeedFitToJson(actual[i]), SeedFitToJson(expected[i])) << "seed " << i;
+    accepted += actual[i].fit.accepted() ? 1 : 0;
+  }
+  EXPECT_EQ(accepted, 4);  // the corners too: their boundary holds only the quarter disc
+  try {
+    FitAtSeeds(cloud_pcl, pcl::Indices{5000}, options);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "indices[0] = 5000: must be a point of the cloud, in [0, 4941)");
+  }
+  // Row 20, column 30: in the hole.
+  EXPECT_THROW(FitAtSeeds(cloud_pcl, pcl::Indices{20 * 81 + 30}, options), std::invalid_argument);
+}
+
 class PointCloudPclReal : public ::testing::TestWithParam<const char*> {};
 
 // PCL's reader and FromPcl give foothold's reader's points, grid and viewpoint; fitting from the
@@ -144,6 +225,52 @@ TEST_P(PointCloudPclReal, SameAsOurReaderAndSameFits) {
 INSTANTIATE_TEST_SUITE_P(RealClouds, PointCloudPclReal,
                          ::testing::Values("tilted-steps.pcd", "0000_cloud.pcd",
                                            "table_scene_mug_stereo_textured.pcd"));
+
+// A pipeline run on a real cloud: the foot, which way is up, the sensor and the seeds, and the
+// footholds in the map when this test was written.
+struct PipelineCase {
+  const char* file;
+  const char* foot;
+  Eigen::Vector3d up_W;
+  std::optional<Eigen::Vector3d> viewpoint_W;
+  std::size_t seed_count;
+  std::size_t footholds;
+};
+
+class PointCloudPclPipeline : public ::testing::TestWithParam<PipelineCase> {};
+
+// The pipeline on the cloud pcl::io::loadPCDFile reads gives foothold's own reader's map file.
+TEST_P(PointCloudPclPipeline, SameMapAsOurReader) {
+  const PipelineCase& c = GetParam();
+  FOOTHOLD_REAL_DATA_FILE(path, c.file);
+  const PointCloud ours = ReadPcd(path);
+  pcl::PointCloud<pcl::PointXYZ> theirs;
+  ASSERT_EQ(pcl::io::loadPCDFile(path.string(), theirs), 0);
+  const std::unique_ptr<Foot> foot = ParseFoot(c.foot);
+  PipelineOptions options;
+  options.up_W = c.up_W;
+  options.viewpoint_W = c.viewpoint_W;
+  options.seed_count = c.seed_count;
+  options.threads = 2;
+  const PipelineResult expected = RunPipeline(ours, *foot, options);
+  const PipelineResult actual = RunPipeline(theirs, *foot, options);
+  EXPECT_EQ(MapFileToJson(actual, *foot), MapFileToJson(expected, *foot));
+  EXPECT_EQ(actual.seeds.size(), c.seed_count);
+  EXPECT_EQ(actual.map.patches().size(), c.footholds);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    RealClouds, PointCloudPclPipeline,
+    ::testing::Values(
+        // A DRC staircase, z up, the lidar's position from SOURCES.md (the file has none).
+        PipelineCase{"tilted-steps.pcd", "rect:0.20x0.10", Eigen::Vector3d::UnitZ(),
+                     Eigen::Vector3d(0.248, 0.012, 1.806), 200, 28},
+        // A Kinect v2 over a stair, organized, +x down along gravity.
+        PipelineCase{"0000_cloud.pcd", "rect:0.20x0.10", -Eigen::Vector3d::UnitX(), std::nullopt,
+                     100, 7},
+        // PCL's table scene, organized with NaN returns, camera frame looking down at the table.
+        PipelineCase{"table_scene_mug_stereo_textured.pcd", "rect:0.10x0.05",
+                     Eigen::Vector3d(0.0, -1.0, -1.0), std::nullopt, 100, 6}));
 
 }  // namespace
 }  // namespace foothold

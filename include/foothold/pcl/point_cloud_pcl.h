@@ -1,5 +1,6 @@
 // Interoperability with PCL (the Point Cloud Library): pcl::PointCloud<pcl::PointXYZ> to and from
-// foothold::PointCloud, and a patch fit straight from a PCL cloud and indices.
+// foothold::PointCloud, a patch fit straight from a PCL cloud and indices, fits at seed indices,
+// and the whole pipeline on a PCL cloud.
 //
 // Header-only and optional: the foothold library itself never depends on PCL; this header
 // compiles where PCL's headers are available (include <pcl/point_cloud.h>, <pcl/point_types.h>;
@@ -17,6 +18,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <pcl/point_cloud.h>
@@ -26,9 +28,14 @@
 #include <Eigen/Geometry>
 
 #include "foothold/common/error.h"
+#include "foothold/contact/foot.h"
 #include "foothold/fitting/fit_options.h"
+#include "foothold/fitting/neighborhood.h"
 #include "foothold/fitting/patch_fit.h"
+#include "foothold/fitting/seed_fit.h"
 #include "foothold/io/point_cloud.h"
+#include "foothold/pipeline/pipeline.h"
+#include "foothold/pipeline/pipeline_options.h"
 
 namespace foothold {
 
@@ -112,6 +119,35 @@ inline PatchFit FitPatch(const pcl::PointCloud<pcl::PointXYZ>& cloud_pcl,
                          const pcl::Indices& indices, const FitOptions& options = {}) {
   const std::vector<Eigen::Vector3d> points_W = GatherPoints(cloud_pcl, indices);
   return FitPatch(points_W, options);
+}
+
+/// FitAtSeeds (seed_fit.h) on a PCL cloud at the points `seed_indices` (e.g. from a PCL keypoint
+/// detector), in that order: FromPcl(cloud_pcl), a NeighborhoodIndex over it (the image window on
+/// an organized pinhole cloud, else a k-d tree), and FitAtSeeds at the seed points. For many
+/// calls on one cloud, convert it and build the index once instead. options.fit.viewpoint_W is
+/// used as given (set it from cloud_pcl.sensor_origin_).
+/// @throws std::invalid_argument for a cloud FromPcl rejects, a seed index out of range, a seed
+///     at an invalid (NaN) point, or invalid options (as FitAtSeeds).
+inline std::vector<SeedFit> FitAtSeeds(const pcl::PointCloud<pcl::PointXYZ>& cloud_pcl,
+                                       const pcl::Indices& seed_indices,
+                                       const SeedFitOptions& options) {
+  const PointCloud cloud = FromPcl(cloud_pcl);
+  const std::vector<Eigen::Vector3d> seeds_W = GatherPoints(cloud_pcl, seed_indices);
+  const NeighborhoodIndex index(cloud);
+  return FitAtSeeds(cloud, index, seeds_W, options);
+}
+
+/// RunPipeline (pipeline.h) on a PCL cloud: FromPcl(cloud_pcl), then RunPipeline, so the result
+/// is that of the foothold cloud with the same points, bit for bit. Without
+/// options.viewpoint_W the patch normals point to cloud_pcl.sensor_origin_ (as float: PCL
+/// stores it so). Given seeds in PCL form, set options.seed_points_W = GatherPoints(cloud_pcl,
+/// indices).
+/// @throws std::invalid_argument for a cloud FromPcl rejects, invalid options or a seed point
+///     that is not finite (as RunPipeline).
+inline PipelineResult RunPipeline(const pcl::PointCloud<pcl::PointXYZ>& cloud_pcl, const Foot& foot,
+                                  const PipelineOptions& options,
+                                  const PipelineProgress& progress = {}) {
+  return RunPipeline(FromPcl(cloud_pcl), foot, options, progress);
 }
 
 }  // namespace foothold
