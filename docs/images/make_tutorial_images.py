@@ -3,8 +3,9 @@
     PYTHONPATH=build/python python3 docs/images/make_tutorial_images.py [REAL_DATA_DIR]
 
 REAL_DATA_DIR defaults to $FOOTHOLD_REAL_DATA, else ../shared/data/real from the repository's
-root. Writes tutorial-cloud.png (the scan) and tutorial-footholds.png (the accepted patches and
-their contacts) next to this script, and prints what the tutorial quotes.
+root. Writes tutorial-cloud.png (the scan), tutorial-footholds.png (the accepted patches and
+their contacts) and tutorial-pipeline.png (the pipeline's patch map) next to this script, and
+prints what the tutorial quotes.
 """
 
 import os
@@ -42,6 +43,23 @@ def footholds(cloud, seeds=200):
     return found, rejections
 
 
+def pipeline(cloud, seeds=200):
+    """The tutorial's pipeline section: run_pipeline at spread seeds, the map file's JSON."""
+    foot = foothold.parse_foot("rect:0.20x0.10")
+    options = foothold.PipelineOptions(seed_count=seeds, viewpoint_W=SENSOR_W, threads=0)
+    return foothold.run_pipeline(cloud, foot, options).to_json(foot)
+
+
+def close_up(cloud, points_W, half_size_m):
+    """The cloud within half_size_m (horizontally) of the points' centre, below 1 m."""
+    centre = np.asarray(points_W).mean(axis=0)
+    near = (np.abs(cloud.points[:, :2] - centre[:2]).max(axis=1) < half_size_m) & (cloud.points[:, 2] < 1.0)
+    part = foothold.PointCloud(cloud.points[near])
+    part.sensor_origin = SENSOR_W
+    part.has_viewpoint = True
+    return part
+
+
 def main():
     default = HERE.parents[1] / ".." / "shared" / "data" / "real"
     folder = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else os.environ.get("FOOTHOLD_REAL_DATA", default))
@@ -62,15 +80,18 @@ def main():
         entry["contact"] = analysis.to_json()["contact"]
         patches.append(entry)
     foothold.write_png_view(HERE / "tutorial-cloud.png", cloud, None, 640, 480)
-    # The footholds' close-up: the cloud within 2 m (horizontally) of their centre, below 1 m.
-    apexes = np.array([fit.patch.apex_W for fit, _ in found])
-    centre = apexes.mean(axis=0)
-    near = (np.abs(cloud.points[:, :2] - centre[:2]).max(axis=1) < 2.0) & (cloud.points[:, 2] < 1.0)
-    close_up = foothold.PointCloud(cloud.points[near])
-    close_up.sensor_origin = SENSOR_W
-    close_up.has_viewpoint = True
-    foothold.write_png_view(HERE / "tutorial-footholds.png", close_up,
+    foothold.write_png_view(HERE / "tutorial-footholds.png",
+                            close_up(cloud, [fit.patch.apex_W for fit, _ in found], 2.0),
                             {"foot": "rect:0.20x0.10", "up": [0, 0, 1], "patches": patches}, 640, 480)
+
+    patch_map = pipeline(cloud)
+    scores = np.array([p["score"] for p in patch_map["patches"]])
+    heights = np.array([p["foothold"]["p"][2] for p in patch_map["patches"]])
+    print(f"pipeline: {patch_map['outcomes']}; scores median {np.median(scores):.3f}, "
+          f"max {scores.max():.3f}; {np.sum(heights > 0.05)} footholds above the floor")
+    foothold.write_png_view(HERE / "tutorial-pipeline.png",
+                            close_up(cloud, [p["foothold"]["p"] for p in patch_map["patches"]], 2.5),
+                            patch_map, 640, 480)
 
 
 if __name__ == "__main__":
