@@ -9,6 +9,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <ostream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -236,6 +237,9 @@ struct PipelineCase {
   std::size_t seed_count;
   std::size_t footholds;
 };
+
+// gtest names each case by its file (instead of the struct's bytes).
+void PrintTo(const PipelineCase& c, std::ostream* out) { *out << c.file; }
 
 class PointCloudPclPipeline : public ::testing::TestWithParam<PipelineCase> {};
 
