@@ -162,8 +162,10 @@ def test_an_array_is_the_cloud_of_its_points():
     as_lists = foothold.run_pipeline(points.reshape(-1, 3).astype(np.float64).tolist(), foot,
                                      options)
     assert flat.to_json(foot) == expected.to_json(foot) == as_lists.to_json(foot)
-    grid = foothold.run_pipeline(points, foot, options)  # organized: the image window
-    assert len(grid.map.patches) == len(expected.map.patches)
+    # The (H, W, 3) grid is an organized cloud of the same points, in the same order.
+    grid = foothold.run_pipeline(points, foot, options)
+    assert grid.to_json(foot) == expected.to_json(foot)
+    assert len(expected.map.patches) == 5
 
 
 def test_a_level_floor_gives_perfect_footholds():
