@@ -31,13 +31,12 @@ namespace {
 template <typename T, typename Validate>
 T FromKeywords(const py::kwargs& kwargs, const char* type_name, Validate validate) {
   py::object object = py::cast(T{});
-  const py::handle property = py::module_::import("builtins").attr("property");
-  const py::dict members = py::type::of(object).attr("__dict__");
+  const py::object property = py::module_::import("builtins").attr("property");
   for (const auto& [key, value] : kwargs) {
     const std::string name = py::str(key);
-    RequireValue(members.contains(key) && py::isinstance(members[key], property),
-                 std::string(type_name) + "." + name, std::string(py::repr(value)),
-                 std::string("is not a field of ") + type_name);
+    const py::object member = py::getattr(py::type::of(object), key, py::none());
+    RequireValue(py::isinstance(member, property), std::string(type_name) + "." + name,
+                 std::string(py::repr(value)), std::string("is not a field of ") + type_name);
     object.attr(key) = value;
   }
   T options = object.cast<T>();
@@ -45,7 +44,7 @@ T FromKeywords(const py::kwargs& kwargs, const char* type_name, Validate validat
   return options;
 }
 
-// A text as `foothold run --out` writes it.
+// The map file's text, as `foothold run --out` writes it.
 std::string MapFileText(const PipelineResult& result, const Foot& foot) {
   return MapFileToJson(result, foot).dump(2) + "\n";
 }
