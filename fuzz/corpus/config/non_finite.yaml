@@ -1,0 +1,3 @@
+up: [0, 0, 0]
+heading: [.nan, 1, 0]
+radius_m: .inf

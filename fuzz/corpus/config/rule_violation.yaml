@@ -1,0 +1,1 @@
+max_slope_deg: 120

@@ -1,0 +1,3 @@
+seed_count: -3
+fit:
+  max_point: 3
