@@ -233,5 +233,26 @@ TEST_F(BadInputsCli, UnknownJsonFieldsAreKeptWrongTypesAndMalformedJsonAreErrors
       {Path("broken.json") + ": malformed JSON at byte"});
 }
 
+TEST_F(BadInputsCli, MalformedConfigFiles) {
+  // foothold run reads the config before the cloud, so none is needed to see its errors.
+  const auto run = [this](const std::string& config) {
+    return Run("run " + Path("none.pcd") + " --foot rect:0.2x0.1 --config " + config);
+  };
+  ExpectInputError(run(File("syntax.yaml", "seed_count: 3\nup: [0, 0, 1\n")),
+                   {Path("syntax.yaml") + ":3: end of sequence flow not found"});
+  ExpectInputError(run(File("list.yaml", "- 1\n- 2\n")),
+                   {Path("list.yaml") + ":1: must be a mapping of keys to values"});
+  ExpectInputError(run(File("unknown.yaml", "seed_count: 3\nradius: 0.1\n")),
+                   {Path("unknown.yaml") + ":2: key 'radius': unknown key"});
+  ExpectInputError(run(File("type.yaml", "fit:\n  max_points: many\n")),
+                   {Path("type.yaml") + ":2: key 'fit.max_points': 'many' must be an integer"});
+  ExpectInputError(run(File("rule.yaml", "max_slope_deg: 120\n")),
+                   {Path("rule.yaml") + ": max_slope_deg = 120: must be in (0, 90] (degrees)"});
+  ExpectInputError(run(File("foot.yaml", "foot: box:1\n")),
+                   {Path("foot.yaml") + ":1: key 'foot': foot = \"box:1\""});
+  ExpectInputError(run(File("binary.yaml", std::string("\0\xff\xfe", 3))), {Path("binary.yaml")});
+  ExpectInputError(run(Path("missing.yaml")), {Path("missing.yaml") + ": cannot open"});
+}
+
 }  // namespace
 }  // namespace foothold
