@@ -2,6 +2,7 @@
 #include "foothold/contact/contact_analysis.h"
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <string>
 
@@ -248,6 +249,22 @@ TEST(ContactAnalysis, ContactsBeyondDoublePrecisionAreAStatus) {
   const ContactAnalysis b = AnalyzeContact(flat_sphere, SphericalFoot(63990), ContactQuery{});
   EXPECT_FALSE(b.contact.has_value());
   EXPECT_NE(b.reason.find("not representable"), std::string::npos) << b.reason;
+}
+
+// Found by fuzz/contact_fuzzer.cpp: a 16 km wide sole yawed across a full half-cylinder of
+// radius 1 m fits only within 4e-5 rad of 90 degrees; at the end of that interval a corner rounds
+// to 5.6e-12 m beyond the rim (a yaw rounded to 1e-16 rad times its 8 km lever), more than the
+// domain check's slack of 1e-12 of the radius allowed, and the contact threw. The slack is now
+// relative to the footprint's coordinates too.
+TEST(ContactAnalysis, LongSolesAtTheEndOfAYawIntervalStayOnAHalfCylinder) {
+  const Patch half_cylinder(SurfaceType::kCylinder, {0, 1}, Boundary::Rectangle(22189, 1), kTilted);
+  const RectangularFoot sole(1.35, 16129);
+  ContactQuery q;
+  q.contact_tolerance_m = std::numeric_limits<double>::min();
+  const ContactAnalysis a = AnalyzeContact(half_cylinder, sole, q);
+  ASSERT_TRUE(a.contact.has_value()) << a.reason;
+  EXPECT_NEAR(a.contact->yaw_rad, M_PI / 2, 5e-5);
+  for (const Eigen::Vector3d& p : a.contact->points_W) EXPECT_TRUE(p.allFinite());
 }
 
 TEST(ContactJson, CarriesEveryField) {

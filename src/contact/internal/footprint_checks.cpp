@@ -1,5 +1,6 @@
 #include "contact/internal/footprint_checks.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -8,7 +9,11 @@
 namespace foothold::internal {
 namespace {
 
-// Relative slack on the domain's edge, for footprints that touch the rim up to rounding.
+// Relative slack on the domain's edge, for footprints that touch the rim up to rounding: of the
+// domain's radius, or of the footprint's largest coordinate where that is larger (a corner at the
+// end of a yaw interval is rounded by a few eps times its lever arm; found by
+// fuzz/contact_fuzzer.cpp: a corner of a 16 km sole across a 1 m half-cylinder, 5.6e-12 m beyond
+// the rim).
 constexpr double kDomainSlack = 1e-12;
 
 std::string Text(const Eigen::Vector2d& v) {
@@ -39,8 +44,10 @@ void RequireLocalizeArguments(double yaw_rad, const Eigen::Vector2d& offset_L, d
 void RequirePolygonInDomain(const Patch& patch, std::span<const Eigen::Vector2d> footprint_L) {
   const double radius = DomainRadius(patch);
   if (radius == 0.0) return;
+  double scale = radius;
+  for (const Eigen::Vector2d& v : footprint_L) scale = std::max(scale, v.cwiseAbs().maxCoeff());
   for (const Eigen::Vector2d& v : footprint_L) {
-    if (AxisDistance(patch, v) <= radius * (1.0 + kDomainSlack)) continue;
+    if (AxisDistance(patch, v) <= radius + kDomainSlack * scale) continue;
     ThrowInvalid("footprint corner", Text(v),
                  "must lie where the " + std::string(ToString(patch.surface())) +
                      " exists (distance from its axis <= 1/|k| = " + internal::ToText(radius) +
