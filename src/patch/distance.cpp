@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <string>
 
@@ -118,6 +120,35 @@ inline GValues EvaluateGAtZero(const Curved<N>& c) {
   std::array<double, N> ones;
   ones.fill(1.0);
   return EvaluateGFrom<N>(c, 0.0, -1, ones);
+}
+
+// One root-finding step from the values v at lambda: lambda - delta is the next iterate. With
+// r = g g'' / (2 g'^2), Halley's step is the Newton step g / g' divided by 1 - r; it is taken
+// while |r| <= 1/2 (then it is 2/3 to 2 Newton steps), else the Newton step.
+struct RootStep {
+  double delta;
+  bool halley;
+};
+
+inline RootStep StepFrom(const GValues& v) {
+  // |r| <= 1/2 and the step 2 g g' / (2 g'^2 - g g''), written without dividing by g'.
+  const double dg2 = v.dg * v.dg;
+  const bool halley = dg2 <= std::numeric_limits<double>::max() && std::abs(v.g * v.d2g) <= dg2;
+  return {halley ? 2.0 * v.g * v.dg / (2.0 * dg2 - v.g * v.d2g) : v.g / v.dg, halley};
+}
+
+// Whether `next` = lambda - step.delta is the root to rounding. While the step is small against
+// the distance to the nearest pole (where the derivatives change fast), the error after a Newton
+// step is about |c2| step^2 and after a Halley step |c3 - c2^2| |step|^3 <= (|c3| + c2^2)
+// |step|^3, with c_j = g^(j) / (j! g'): true when that is at most eps |next|, without another
+// evaluation. (Both sides are multiplied by g'^2 > 0.)
+inline bool StepConverged(const GValues& v, const RootStep& step, double next) {
+  const double d = std::abs(step.delta);
+  if (!(d <= 1e-3 * v.pole_distance)) return false;
+  const double error = step.halley
+                           ? (std::abs(v.d3g) * v.dg / 6.0 + 0.25 * v.d2g * v.d2g) * d * d * d
+                           : 0.5 * std::abs(v.d2g) * v.dg * d * d;
+  return error <= kEps * std::abs(next) * (v.dg * v.dg);
 }
 
 template <int N>
@@ -267,18 +298,14 @@ std::array<double, N> SolveCurved(const Curved<N>& c) {
 
   // Safeguarded Halley (or Newton) iteration from lambda = 0 (whose first Newton step is the
   // first-order projection of q onto the surface), bisecting whenever a step leaves the bracket
-  // or does not halve the last one. With r = g g'' / (2 g'^2), Halley's step is the Newton step
-  // g / g' divided by 1 - r; it is taken while |r| <= 1/2 (then it is 2/3 to 2 Newton steps),
-  // else the Newton step.
+  // or does not halve the last one (StepFrom, StepConverged).
   double lambda = 0.0;
   GValues v = EvaluateGAtZero<N>(c);
   double step_old = std::numeric_limits<double>::infinity();  // accept the first step
   double step = step_old;
   for (int iteration = 0; iteration < 200; ++iteration) {
-    // |r| <= 1/2 and the step 2 g g' / (2 g'^2 - g g''), written without dividing by g'.
-    const double dg2 = v.dg * v.dg;
-    const bool halley = dg2 <= std::numeric_limits<double>::max() && std::abs(v.g * v.d2g) <= dg2;
-    const double delta = halley ? 2.0 * v.g * v.dg / (2.0 * dg2 - v.g * v.d2g) : v.g / v.dg;
+    const RootStep root_step = StepFrom(v);
+    const double delta = root_step.delta;
     double next = lambda - delta;
     const bool inside =
         (next > lo || (next == lo && !lo_open)) && (next < hi || (next == hi && !hi_open));
@@ -291,20 +318,9 @@ std::array<double, N> SolveCurved(const Curved<N>& c) {
       next = lo + step;
     }
     if (next == lambda) break;
-    // While the step is small against the distance to the nearest pole (where the derivatives
-    // change fast), the error after a Newton step is about |c2| step^2 and after a Halley step
-    // |c3 - c2^2| |step|^3 <= (|c3| + c2^2) |step|^3, with c_j = g^(j) / (j! g'): stop when
-    // that is below rounding, without another evaluation.
-    // (Both sides are multiplied by g'^2 > 0, here and above.)
-    if (local && std::abs(step) <= 1e-3 * v.pole_distance) {
-      const double step2 = step * step;
-      const double error =
-          halley ? (std::abs(v.d3g) * v.dg / 6.0 + 0.25 * v.d2g * v.d2g) * std::abs(step) * step2
-                 : 0.5 * std::abs(v.d2g) * v.dg * step2;
-      if (error <= kEps * std::abs(next) * dg2) {
-        lambda = next;
-        break;
-      }
+    if (local && StepConverged(v, root_step, next)) {
+      lambda = next;
+      break;
     }
     lambda = next;
     v = EvaluateG<N>(c, lambda, -1);
@@ -337,6 +353,152 @@ std::array<double, N> SolveCurved(const Curved<N>& c) {
   std::array<double, N> refined = x;
   Refine<N>(c, lambda, worst, &refined);
   return refined;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Squared distances for the RMS residual: a fast path for the paraboloids.
+//
+// The RMS needs the squared distance D = |q - p*|^2, not lambda to rounding. With p(x) the
+// surface point over curved coordinates x, D(x) = |x - a|^2 + (zl(x) - qz)^2 is stationary at
+// the closest point x*, so D(x) - D(x*) = (x - x*)^T H (x - x*) + O(|x - x*|^3) with H the
+// halved Hessian of HalfGradient, ||H|| <= 1 + |K x|^2 + |zl - qz| max |k_i|: an error in x
+// enters D squared. SolveBlock takes two Halley steps of SolveCurved from lambda = 0 (StepFrom)
+// for kBlock queries at once, without branches, so that the queries' division chains overlap,
+// and certifies (`ok`) a query whose x(lambda_2) = a / (1 + lambda_2 K) makes that error at most
+// eps D: with the second step's leading error term |lambda_2 - lambda*| <= E (as in
+// StepConverged, while the step is small against the poles) and |x - x*| <= max_i a_i |k_i| /
+// s_i^2 E. Near the surface (fitting residuals: millimetres, against curvature radii of
+// decimetres) every query is certified, where SolveCurved takes two or three steps and ends
+// with divisions and a square root. Both iterates must lie inside the bracket (the side of 0
+// opposite to g(0), within |g(0)|, and 1/100 <= 1 + lambda k_i <= 100: no pole between, away
+// from the poles where SolveCurved refines, no overflow); the caller runs SolveCurved for a
+// query that is not certified. x(lambda_2) reuses 1 / s_i at lambda_1: with
+// e_i = delta_2 k_i / s_i(lambda_1), 1 / s_i(lambda_2) = (1 / s_i(lambda_1)) / (1 - e_i)
+// = (1 / s_i(lambda_1)) (1 + e_i + e_i^2 + e_i^3) up to e_i^4 <= 6.25e-18 (|e_i| <= 5e-5 is
+// part of `ok`). patch/distance_test.cpp checks that RmsDistance agrees with the per-point
+// distances to rounding.
+constexpr int kBlock = 8;
+
+// kLanes doubles in one register (SSE2, NEON) through the GCC and Clang vector extensions, whose
+// operators act per lane (a scalar operand is broadcast) and whose comparisons give all-ones
+// or zero lanes for `?:`. GCC 12 does not vectorise the scalar form of SolveBlock itself (its
+// selects and its two-dimensional block). Measured with benchmarks/distance_benchmark.cpp
+// (elliptic paraboloid, 500 points with 5 mm of noise): 34 ns per point, against 49 for the
+// scalar form and 55 for SolveCurved alone.
+constexpr int kLanes = 2;
+using Lanes = double __attribute__((vector_size(sizeof(double) * kLanes)));
+using Mask = std::int64_t __attribute__((vector_size(sizeof(double) * kLanes)));
+
+inline Lanes Abs(Lanes v) { return v < 0.0 ? -v : v; }
+inline Lanes Max(Lanes a, Lanes b) { return a > b ? a : b; }
+
+template <int N>
+struct SquaredDistanceBlock {
+  std::array<double, N> k;  // curvatures (1/m), nonzero
+  double a[N][kBlock];      // the queries' curved coordinates, >= 0 (m)
+  double qz[kBlock];        // the queries' heights (m)
+  double squared[kBlock];   // the squared distances (m^2) where `ok`
+  std::int64_t ok[kBlock];  // nonzero where `squared` is certified
+};
+
+// g and its first three derivatives at lambda, with inv_s[i] = 1 / (1 + lambda k_i).
+struct LaneValues {
+  Lanes g;
+  Lanes dg;
+  Lanes d2g;
+  Lanes d3g;
+};
+
+template <int N>
+inline LaneValues BlockValues(const std::array<double, N>& k, const Lanes (&a)[N], Lanes qz,
+                              Lanes lambda, const Lanes (&inv_s)[N]) {
+  Lanes sum = {};
+  Lanes dsum = {};
+  Lanes d2sum = {};
+  Lanes d3sum = {};
+  for (int i = 0; i < N; ++i) {
+    const Lanes x = a[i] * inv_s[i];
+    const Lanes kx = k[i] * x;
+    const Lanes t = kx * kx * inv_s[i];
+    const Lanes t2 = t * k[i] * inv_s[i];
+    sum += kx * x;
+    dsum += t;
+    d2sum += t2;
+    d3sum += t2 * k[i] * inv_s[i];
+  }
+  return {qz + lambda - 0.5 * sum, 1.0 + dsum, -3.0 * d2sum, 12.0 * d3sum};
+}
+
+// StepFrom's step from v, per lane; `halley` is where it is Halley's.
+inline Lanes BlockStep(const LaneValues& v, Mask* halley) {
+  const Lanes dg2 = v.dg * v.dg;
+  *halley = (dg2 <= std::numeric_limits<double>::max()) & (Abs(v.g * v.d2g) <= dg2);
+  const Lanes num_halley = 2.0 * v.g * v.dg;
+  const Lanes den_halley = 2.0 * dg2 - v.g * v.d2g;
+  return (*halley ? num_halley : v.g) / (*halley ? den_halley : v.dg);
+}
+
+template <int N>
+inline void SolveBlock(SquaredDistanceBlock<N>* block) {
+  const std::array<double, N> k = block->k;
+  double k_max = 0.0;
+  for (int i = 0; i < N; ++i) k_max = std::max(k_max, std::abs(k[i]));
+  for (int j = 0; j < kBlock; j += kLanes) {
+    Lanes a[N];
+    Lanes height = {};
+    for (int i = 0; i < N; ++i) {
+      std::memcpy(&a[i], &block->a[i][j], sizeof(Lanes));
+      height += 0.5 * k[i] * a[i] * a[i];
+    }
+    Lanes qz;
+    std::memcpy(&qz, &block->qz[j], sizeof(Lanes));
+    const Lanes g0 = qz - height;
+    const Lanes h = Abs(g0);
+    Lanes inv_s[N];
+    for (int i = 0; i < N; ++i) inv_s[i] = Lanes{} + 1.0;
+    // First step, from 0.
+    Mask halley;
+    const Lanes lambda1 = -BlockStep(BlockValues<N>(k, a, qz, Lanes{}, inv_s), &halley);
+    Mask ok = (lambda1 * g0 < 0.0) & (Abs(lambda1) <= h);
+    for (int i = 0; i < N; ++i) {
+      const Lanes s = 1.0 + lambda1 * k[i];
+      ok &= (s >= 1e-2) & (s <= 1e2);
+      inv_s[i] = 1.0 / s;
+    }
+    // Second step, from lambda_1, and its error in D.
+    const LaneValues v = BlockValues<N>(k, a, qz, lambda1, inv_s);
+    const Lanes delta = BlockStep(v, &halley);
+    const Lanes lambda2 = lambda1 - delta;
+    ok &= (lambda2 * g0 < 0.0) & (Abs(lambda2) <= h);
+    const Lanes d = Abs(delta);
+    const Lanes error_halley = (Abs(v.d3g) * v.dg / 6.0 + 0.25 * v.d2g * v.d2g) * d * d * d;
+    const Lanes error_newton = 0.5 * Abs(v.d2g) * v.dg * d * d;
+    const Lanes error = halley ? error_halley : error_newton;
+    Lanes slope = {};
+    Lanes kx2 = {};
+    Lanes squared = {};
+    Lanes z = {};
+    for (int i = 0; i < N; ++i) {
+      const Lanes kx = k[i] * a[i] * inv_s[i];
+      slope = Max(slope, Abs(kx) * inv_s[i]);
+      kx2 += kx * kx;
+      ok &= d * std::abs(k[i]) * inv_s[i] <= 1e-3;
+      const Lanes e = delta * k[i] * inv_s[i];
+      ok &= Abs(e) <= 5e-5;
+      const Lanes x = a[i] * inv_s[i] * (1.0 + e * (1.0 + e * (1.0 + e)));
+      squared += (x - a[i]) * (x - a[i]);
+      z += 0.5 * k[i] * x * x;
+    }
+    const Lanes dz = z - qz;
+    // ||H|| (slope E / g'^2)^2 <= eps D, with D ~ lambda_2^2 (1 + |K x|^2), times g'^4.
+    const Lanes dg4 = (v.dg * v.dg) * (v.dg * v.dg);
+    const Lanes x_error = slope * error;
+    ok &=
+        (1.0 + kx2 + h * k_max) * x_error * x_error <= kEps * lambda2 * lambda2 * (1.0 + kx2) * dg4;
+    squared += dz * dz;
+    std::memcpy(&block->squared[j], &squared, sizeof(Lanes));
+    std::memcpy(&block->ok[j], &ok, sizeof(Mask));
+  }
 }
 
 // Written with scalars (the same arithmetic as (q - p).norm()): vector code here reloads values
@@ -541,37 +703,119 @@ inline void RequireFinitePoint(const Eigen::Vector3d& q, std::string_view field)
 
 ClosestPoint ToPublic(const Local& l) { return {l.p, l.distance, l.signed_distance}; }
 
-// Applies f(index, Local) to every point, transformed to L; dispatches the kernel once.
-template <typename Point, typename F>
-void ForEachLocal(const Patch& patch, std::span<const Point> q_W, F&& f) {
-  const Eigen::Matrix3d R_LW = patch.pose().R().transpose();
-  const Eigen::Vector3d t_WL = patch.pose().t();
+// q_W[i] in the patch frame L; throws on a non-finite point.
+struct ToLocalFrame {
+  explicit ToLocalFrame(const Patch& patch)
+      : R_LW(patch.pose().R().transpose()), t_WL(patch.pose().t()) {}
+  template <typename Point>
+  Eigen::Vector3d operator()(std::span<const Point> q_W, std::size_t i) const {
+    const Eigen::Vector3d p_W = q_W[i].template cast<double>();
+    if (!p_W.allFinite()) {
+      ThrowInvalid("q_W[" + std::to_string(i) + "]", VectorText(p_W),
+                   "must be finite (m); remove invalid returns first");
+    }
+    return R_LW * (p_W - t_WL);
+  }
+  Eigen::Matrix3d R_LW;
+  Eigen::Vector3d t_WL;
+};
+
+// The sum of the squared distances of q_W to a paraboloid of N curved coordinates, by blocks of
+// SquaredDistanceBlock: `coordinates(q_L, a)` writes a query's curved coordinates (>= 0), and
+// `exact(q_L)` is the distance (SolveCurved) where the block does not certify its result.
+template <int N, typename Point, typename Coordinates, typename Exact>
+double SumSquaredCurved(const Patch& patch, std::span<const Point> q_W,
+                        const std::array<double, N>& k, Coordinates coordinates, Exact exact) {
+  const ToLocalFrame to_local(patch);
+  SquaredDistanceBlock<N> block;
+  block.k = k;
+  std::array<Eigen::Vector3d, kBlock> q_L;
+  double sum = 0.0;
+  for (std::size_t start = 0; start < q_W.size(); start += kBlock) {
+    const std::size_t m = std::min<std::size_t>(kBlock, q_W.size() - start);
+    for (std::size_t j = 0; j < kBlock; ++j) {
+      // Padding is the origin: g(0) = 0, never certified, never read.
+      q_L[j] = j < m ? to_local(q_W, start + j) : Eigen::Vector3d::Zero();
+      double a[N];
+      coordinates(q_L[j], a);
+      for (int i = 0; i < N; ++i) block.a[i][j] = a[i];
+      block.qz[j] = q_L[j].z();
+    }
+    SolveBlock<N>(&block);
+    for (std::size_t j = 0; j < m; ++j) {
+      if (block.ok[j] != 0) {
+        sum += block.squared[j];
+      } else {
+        const double d = exact(q_L[j]);
+        sum += d * d;
+      }
+    }
+  }
+  return sum;
+}
+
+template <typename Point>
+double SumSquared(const Patch& patch, std::span<const Point> q_W) {
   const Eigen::Vector2d k = patch.k();
+  switch (patch.surface()) {
+    case SurfaceType::kEllipticParaboloid:
+    case SurfaceType::kHyperbolicParaboloid: {
+      const std::array<double, 2> k2 = {k.x(), k.y()};
+      const std::array<double, 2> pole = Poles<2>(k2);
+      return SumSquaredCurved<2>(
+          patch, q_W, k2,
+          [](const Eigen::Vector3d& q, double(&a)[2]) {
+            a[0] = std::abs(q.x());
+            a[1] = std::abs(q.y());
+          },
+          [&](const Eigen::Vector3d& q) { return ClosestTwoCurvatures(k2, pole, q).distance; });
+    }
+    case SurfaceType::kCylindricParaboloid: {
+      const int i = k.x() != 0.0 ? 0 : 1;
+      return SumSquaredCurved<1>(
+          patch, q_W, {k[i]},
+          [i](const Eigen::Vector3d& q, double(&a)[1]) { a[0] = std::abs(q[i]); },
+          [&](const Eigen::Vector3d& q) { return ClosestCylindricParaboloid(k, q).distance; });
+    }
+    case SurfaceType::kCircularParaboloid:
+      return SumSquaredCurved<1>(
+          patch, q_W, {k.x()},
+          [](const Eigen::Vector3d& q, double(&a)[1]) {
+            a[0] = std::sqrt(q.x() * q.x() + q.y() * q.y());
+          },
+          [&](const Eigen::Vector3d& q) { return ClosestCircularParaboloid(k.x(), q).distance; });
+    case SurfaceType::kPlane:
+    case SurfaceType::kSphere:
+    case SurfaceType::kCylinder:
+      break;
+  }
+  const ToLocalFrame to_local(patch);
+  double sum = 0.0;
   WithKernel(patch.surface(), k, [&](auto kernel) {
     for (std::size_t i = 0; i < q_W.size(); ++i) {
-      const Eigen::Vector3d p_W = q_W[i].template cast<double>();
-      if (!p_W.allFinite()) {
-        ThrowInvalid("q_W[" + std::to_string(i) + "]", VectorText(p_W),
-                     "must be finite (m); remove invalid returns first");
-      }
-      f(i, kernel(k, R_LW * (p_W - t_WL)));
+      const double d = kernel(k, to_local(q_W, i)).distance;
+      sum += d * d;
     }
   });
+  return sum;
 }
 
 template <typename Point>
 double Rms(const Patch& patch, std::span<const Point> q_W) {
   RequireValue(!q_W.empty(), "q_W.size", 0, "the RMS distance needs at least one point");
-  double sum = 0.0;
-  ForEachLocal(patch, q_W, [&sum](std::size_t, const Local& l) { sum += l.distance * l.distance; });
-  return std::sqrt(sum / static_cast<double>(q_W.size()));
+  return std::sqrt(SumSquared(patch, q_W) / static_cast<double>(q_W.size()));
 }
 
 template <typename Point>
 void Signed(const Patch& patch, std::span<const Point> q_W, std::span<double> out) {
   RequireValue(out.size() == q_W.size(), "signed_distance_m.size", out.size(),
                "must equal q_W.size() = " + std::to_string(q_W.size()));
-  ForEachLocal(patch, q_W, [&out](std::size_t i, const Local& l) { out[i] = l.signed_distance; });
+  const ToLocalFrame to_local(patch);
+  const Eigen::Vector2d k = patch.k();
+  WithKernel(patch.surface(), k, [&](auto kernel) {
+    for (std::size_t i = 0; i < q_W.size(); ++i)
+      out[i] = kernel(k, to_local(q_W, i)).signed_distance;
+  });
 }
 
 }  // namespace

@@ -983,6 +983,79 @@ TEST(ClosestPointOnSurface, WorldPointsUseThePatchPose) {
   }
 }
 
+// RmsDistance takes a fast path for the paraboloids (two Halley steps for blocks of points,
+// certified per point, else the exact solver): it must agree with the per-point distances to
+// rounding, for every block length (padding) and from the surface to far away. Rounding here is
+// the conditioning of a distance computed from coordinates: a few eps |q| (m), which for a
+// point 1e-6 length scales off the surface is 1e-10 of the distance.
+TEST(RmsDistance, MatchesThePerPointDistances) {
+  std::mt19937 rng(77);
+  double max_excess = 0.0;  // |RmsDistance - per point| over (eps max |q|)
+  int groups = 0;
+  for (SurfaceType s : kAllTypes) {
+    for (int trial = 0; trial < 300; ++trial) {
+      const Vector2d k = RandomCurvatures(rng, s);
+      const Patch patch = MakePatch(s, k);  // identity pose: q_W = q_L exactly
+      for (const int n : {1, 2, 3, 7, 8, 9, 17, 64}) {
+        std::vector<Vector3d> points;
+        double sum = 0.0;
+        double q_max = 0.0;
+        for (int i = 0; i < n; ++i) {
+          // Mostly fitting residuals (1e-6 to 1 length scales off the surface), some far.
+          const Vector3d q = i % 8 == 7 ? FarQuery(rng, k) : NearQuery(rng, s, k);
+          const double d = ClosestPointOnSurface(s, k, q).distance_m;
+          sum += d * d;
+          q_max = std::max(q_max, q.norm());
+          points.push_back(q);
+        }
+        const double expected = std::sqrt(sum / n);
+        const double rms = RmsDistance(patch, points);
+        EXPECT_NEAR(rms, expected, 1e-14 * expected + 8.0 * kEps * q_max)
+            << ToString(s) << " k " << k.transpose() << " n " << n;
+        max_excess = std::max(max_excess, std::abs(rms - expected) / (kEps * q_max));
+        ++groups;
+      }
+    }
+  }
+  std::printf("  %d groups: max |RmsDistance - per point| = %.3g eps max |q|\n", groups,
+              max_excess);
+}
+
+// Points a fitted patch sees (millimetres of noise on a 10 cm patch, in a general pose): the
+// fast path's squared distances against the per-point distances, per paraboloid type.
+TEST(RmsDistance, FittingResidualsInAGeneralPose) {
+  std::mt19937 rng(78);
+  std::normal_distribution<double> noise(0.0, 0.003);
+  std::uniform_real_distribution<double> unit(-0.1, 0.1);
+  for (SurfaceType s : kAllTypes) {
+    for (int trial = 0; trial < 50; ++trial) {
+      Vector2d k = RandomCurvatures(rng, s);
+      const double scale = std::max(1.0, 0.1 * k.cwiseAbs().maxCoeff() / 5.0);
+      k /= scale;  // at most 5 1/m over 10 cm, so that the patch is a height field
+      const Patch base = MakePatch(s, k);
+      const Patch patch(s, k, base.boundary(),
+                        Pose(Vector3d(unit(rng), unit(rng), unit(rng)),
+                             Vector3d(unit(rng), unit(rng), 1.0 + unit(rng))));
+      std::vector<Vector3d> points;
+      double sum = 0.0;
+      for (int i = 0; i < 500; ++i) {
+        const Vector2d u(unit(rng), unit(rng));
+        if (IsCap(s) &&
+            (s == SurfaceType::kSphere ? u.norm() : std::abs(u.y())) * std::abs(CapK(s, k)) >= 0.99)
+          continue;
+        const Vector3d q_W = patch.pose().ToWorld(SurfacePoint(s, k, u)) +
+                             Vector3d(noise(rng), noise(rng), noise(rng));
+        const double d = ClosestPointOnSurface(patch, q_W).distance_m;
+        sum += d * d;
+        points.push_back(q_W);
+      }
+      const double expected = std::sqrt(sum / static_cast<double>(points.size()));
+      EXPECT_NEAR(RmsDistance(patch, points), expected, 1e-14 * expected)
+          << ToString(s) << " k " << k.transpose();
+    }
+  }
+}
+
 TEST(ClosestPointOnSurface, BadInputThrowsNamingTheField) {
   const auto throws = [](auto f, const std::string& text) {
     try {
