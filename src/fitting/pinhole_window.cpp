@@ -15,8 +15,10 @@ namespace {
 constexpr double kMaxExceptionFraction = 0.05;
 // A point fits (M1) when its residual is at most this many pixels.
 constexpr double kInlierPixels = 0.5;
-// Points used for the homogeneous camera-axes fit (a uniform stride through the valid points).
-constexpr std::size_t kAxesFitPoints = 20000;
+// The model's parameters (Q, A, b) come from this many valid points, a uniform stride through
+// the image. Only eps, z_min and the exceptions, which the bound relies on, are measured on every
+// point (Measure), so the sample changes how tight the window is, never what it finds.
+constexpr std::size_t kModelFitPoints = 8192;
 
 struct Candidate {
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();
@@ -24,30 +26,33 @@ struct Candidate {
   Eigen::Matrix2d A = Eigen::Matrix2d::Zero();  // zero until a fit succeeds
   Eigen::Vector2d b = Eigen::Vector2d::Zero();
   Eigen::Vector2d h0 = Eigen::Vector2d::Zero();
-  double eps = 0.0;
-  double z_min = 0.0;
-  std::vector<char> inlier;  // per valid point
-  std::size_t exceptions = 0;
+  double tolerance = 0.0;      // kInlierPixels in normalized image units
+  std::size_t exceptions = 0;  // sample points off the model
 };
+
+// The normalized coordinates m(q) of (M1) and the pixel offset g = h - h0 of image index i.
+Eigen::Vector2d Pixel(std::size_t i, int width, const Eigen::Vector2d& h0) {
+  return {static_cast<double>(i % static_cast<std::size_t>(width)) - h0.x(),
+          static_cast<double>(i / static_cast<std::size_t>(width)) - h0.y()};
+}
 
 // The camera axes: M minimizing sum |p^ x M h|^2 with |M|_F = 1 (p^ the unit ray, h the
 // normalized homogeneous pixel). Since p^ x M h = [p^]x (h^T (x) I) vec(M), the normal matrix is
 // sum (h h^T) (x) (I - p^ p^T). M = Q U (QR, U upper triangular like K^-1) gives the axes Q.
 Eigen::Matrix3d CameraAxes(const std::vector<Eigen::Vector3f>& points,
-                           const std::vector<std::size_t>& valid, const Eigen::Vector3d& origin,
+                           const std::vector<std::size_t>& sample, const Eigen::Vector3d& origin,
                            int width, int height) {
   Eigen::Matrix<double, 9, 9> S = Eigen::Matrix<double, 9, 9>::Zero();
-  const std::size_t stride = std::max<std::size_t>(1, valid.size() / kAxesFitPoints);
   const double scale = std::max(width, height);
-  for (std::size_t k = 0; k < valid.size(); k += stride) {
-    const std::size_t i = valid[k];
+  const Eigen::Vector2d center(0.5 * width, 0.5 * height);
+  for (const std::size_t i : sample) {
     const Eigen::Vector3d d = points[i].cast<double>() - origin;
     const double n = d.norm();
     if (!(n > 0.0)) continue;
     const Eigen::Vector3d u = d / n;
     const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - u * u.transpose();
-    const Eigen::Vector3d h((static_cast<double>(i % width) - 0.5 * width) / scale,
-                            (static_cast<double>(i / width) - 0.5 * height) / scale, 1.0);
+    Eigen::Vector3d h;
+    h << Pixel(i, width, center) / scale, 1.0;
     for (int a = 0; a < 3; ++a) {
       for (int c = 0; c < 3; ++c) S.block<3, 3>(3 * a, 3 * c) += h(a) * h(c) * P;
     }
@@ -60,18 +65,19 @@ Eigen::Matrix3d CameraAxes(const std::vector<Eigen::Vector3f>& points,
   return qr.householderQ();
 }
 
-// Fits (M1) in the frame (origin, Q) and measures (M2).
+// Fits (M1) to the sample in the frame (origin, Q): least squares, then twice again over the
+// points within kInlierPixels of the last fit.
 Candidate FitModel(const std::vector<Eigen::Vector3f>& points,
-                   const std::vector<std::size_t>& valid, const Eigen::Vector3d& origin,
+                   const std::vector<std::size_t>& sample, const Eigen::Vector3d& origin,
                    Eigen::Matrix3d Q, int width, int height) {
   Candidate c;
   c.origin = origin;
   c.h0 = Eigen::Vector2d(0.5 * width, 0.5 * height);
-  const std::size_t n = valid.size();
+  const std::size_t n = sample.size();
   std::vector<Eigen::Vector3d> q(n);
   std::size_t negative = 0;
   for (std::size_t k = 0; k < n; ++k) {
-    q[k] = Q.transpose() * (points[valid[k]].cast<double>() - origin);
+    q[k] = Q.transpose() * (points[sample[k]].cast<double>() - origin);
     if (q[k].z() < 0.0) ++negative;
   }
   if (2 * negative > n) {
@@ -79,19 +85,17 @@ Candidate FitModel(const std::vector<Eigen::Vector3f>& points,
     for (Eigen::Vector3d& v : q) v.z() = -v.z();
   }
   c.Q = Q;
-  c.inlier.assign(n, 0);
-  for (std::size_t k = 0; k < n; ++k) c.inlier[k] = q[k].z() > 0.0 ? 1 : 0;
-
-  std::vector<double> residual(n, std::numeric_limits<double>::infinity());
+  std::vector<char> inlier(n, 0);
+  for (std::size_t k = 0; k < n; ++k) inlier[k] = q[k].z() > 0.0 ? 1 : 0;
+  c.exceptions = n;
   for (int pass = 0; pass < 3; ++pass) {
     Eigen::Matrix3d N = Eigen::Matrix3d::Zero();
     Eigen::Matrix<double, 3, 2> rhs = Eigen::Matrix<double, 3, 2>::Zero();
     std::size_t used = 0;
     for (std::size_t k = 0; k < n; ++k) {
-      if (!c.inlier[k]) continue;
-      const std::size_t i = valid[k];
-      const Eigen::Vector3d g(static_cast<double>(i % width) - c.h0.x(),
-                              static_cast<double>(i / width) - c.h0.y(), 1.0);
+      if (!inlier[k]) continue;
+      Eigen::Vector3d g;
+      g << Pixel(sample[k], width, c.h0), 1.0;
       const Eigen::Vector2d m(q[k].x() / q[k].z(), q[k].y() / q[k].z());
       N += g * g.transpose();
       rhs += g * m.transpose();
@@ -101,30 +105,13 @@ Candidate FitModel(const std::vector<Eigen::Vector3f>& points,
     const Eigen::Matrix<double, 3, 2> X = N.ldlt().solve(rhs);  // rows: d/dcol, d/drow, offset
     c.A = X.topRows<2>().transpose();
     c.b = X.row(2).transpose();
-    const double pixel = Eigen::JacobiSVD<Eigen::Matrix2d>(c.A).singularValues()(1);
-    const double tolerance = kInlierPixels * pixel;
+    c.tolerance = kInlierPixels * Eigen::JacobiSVD<Eigen::Matrix2d>(c.A).singularValues()(1);
+    c.exceptions = 0;
     for (std::size_t k = 0; k < n; ++k) {
-      if (!(q[k].z() > 0.0)) {
-        c.inlier[k] = 0;
-        continue;
-      }
-      const std::size_t i = valid[k];
-      const Eigen::Vector2d g(static_cast<double>(i % width) - c.h0.x(),
-                              static_cast<double>(i / width) - c.h0.y());
+      const Eigen::Vector2d g = Pixel(sample[k], width, c.h0);
       const Eigen::Vector2d m(q[k].x() / q[k].z(), q[k].y() / q[k].z());
-      residual[k] = (m - c.A * g - c.b).cwiseAbs().maxCoeff();
-      c.inlier[k] = residual[k] <= tolerance ? 1 : 0;
-    }
-  }
-  c.eps = 0.0;
-  c.z_min = std::numeric_limits<double>::infinity();
-  c.exceptions = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    if (c.inlier[k]) {
-      c.eps = std::max(c.eps, residual[k]);
-      c.z_min = std::min(c.z_min, q[k].z());
-    } else {
-      ++c.exceptions;
+      inlier[k] = q[k].z() > 0.0 && (m - c.A * g - c.b).cwiseAbs().maxCoeff() <= c.tolerance;
+      if (!inlier[k]) ++c.exceptions;
     }
   }
   return c;
@@ -155,57 +142,75 @@ std::optional<PinholeWindow> PinholeWindow::Build(const PointCloud& cloud, std::
   }
   const int width = static_cast<int>(cloud.width);
   const int height = static_cast<int>(cloud.height);
-  std::vector<std::size_t> valid;
-  valid.reserve(cloud.points.size());
-  for (std::size_t i = 0; i < cloud.points.size(); ++i) {
-    if (IsValidPoint(cloud.points[i])) valid.push_back(i);
-  }
-  if (valid.size() < 100) {
+  const std::vector<Eigen::Vector3f>& points = cloud.points;
+  std::size_t valid_count = 0;
+  for (const Eigen::Vector3f& p : points) valid_count += IsValidPoint(p) ? 1 : 0;
+  if (valid_count < 100) {
     *why = "fewer than 100 valid points to estimate the camera";
     return std::nullopt;
   }
+  const std::size_t stride = std::max<std::size_t>(1, valid_count / kModelFitPoints);
+  std::vector<std::size_t> sample;
+  sample.reserve(valid_count / stride + 1);
+  for (std::size_t i = 0, k = 0; i < points.size(); ++i) {
+    if (IsValidPoint(points[i]) && k++ % stride == 0) sample.push_back(i);
+  }
 
+  // The camera at the cloud's origin, else at its viewpoint (tried only when the origin leaves
+  // sample points off the model).
   std::vector<Eigen::Vector3d> origins = {Eigen::Vector3d::Zero()};
   if (cloud.has_viewpoint && cloud.sensor_origin.norm() > 0.0) {
     origins.push_back(cloud.sensor_origin);
   }
   std::optional<Candidate> best;
   for (const Eigen::Vector3d& origin : origins) {
-    const Eigen::Matrix3d Q = CameraAxes(cloud.points, valid, origin, width, height);
-    Candidate c = FitModel(cloud.points, valid, origin, Q, width, height);
+    if (best && best->exceptions == 0) break;
+    const Eigen::Matrix3d Q = CameraAxes(points, sample, origin, width, height);
+    Candidate c = FitModel(points, sample, origin, Q, width, height);
     if (!best || c.exceptions < best->exceptions) best = std::move(c);
   }
-  const double exception_fraction =
-      static_cast<double>(best->exceptions) / static_cast<double>(valid.size());
   const double det = best->A.determinant();
-  if (!(exception_fraction <= kMaxExceptionFraction) || !std::isfinite(det) || det == 0.0) {
-    *why = "the cloud is not a pinhole image: " + std::to_string(best->exceptions) + " of " +
-           std::to_string(valid.size()) + " valid points are off the camera model";
+  if (!std::isfinite(det) || det == 0.0) {
+    *why = "the cloud is not a pinhole image: no camera model fits its valid points";
     return std::nullopt;
   }
 
+  // Measure (M2) over every valid point: the inliers go to the grid, the rest to the exceptions.
   PinholeWindow w;
   w.width_ = width;
   w.height_ = height;
-  w.valid_count_ = valid.size();
+  w.valid_count_ = valid_count;
   w.origin_ = best->origin;
   w.Q_ = best->Q;
   w.A_ = best->A;
   w.A_inv_ = best->A.inverse();
   w.b_ = best->b;
   w.h0_ = best->h0;
-  w.eps_ = best->eps;
-  w.z_min_ = best->z_min;
+  w.eps_ = 0.0;
+  w.z_min_ = std::numeric_limits<double>::infinity();
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  w.grid_.assign(cloud.points.size(), Eigen::Vector3f::Constant(nan));
-  for (std::size_t k = 0; k < valid.size(); ++k) {
-    const std::size_t i = valid[k];
-    if (best->inlier[k]) {
-      w.grid_[i] = cloud.points[i];
+  w.grid_.assign(points.size(), Eigen::Vector3f::Constant(nan));
+  const Eigen::Matrix3d R = best->Q.transpose();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!IsValidPoint(points[i])) continue;
+    const Eigen::Vector3d q = R * (points[i].cast<double>() - w.origin_);
+    const Eigen::Vector2d m(q.x() / q.z(), q.y() / q.z());
+    const double residual = (m - w.A_ * Pixel(i, width, w.h0_) - w.b_).cwiseAbs().maxCoeff();
+    if (q.z() > 0.0 && residual <= best->tolerance) {
+      w.grid_[i] = points[i];
+      w.eps_ = std::max(w.eps_, residual);
+      w.z_min_ = std::min(w.z_min_, q.z());
     } else {
       w.exceptions_.push_back(i);
-      w.exception_points_.push_back(cloud.points[i]);
+      w.exception_points_.push_back(points[i]);
     }
+  }
+  const double exception_fraction =
+      static_cast<double>(w.exceptions_.size()) / static_cast<double>(valid_count);
+  if (!(exception_fraction <= kMaxExceptionFraction)) {
+    *why = "the cloud is not a pinhole image: " + std::to_string(w.exceptions_.size()) + " of " +
+           std::to_string(valid_count) + " valid points are off the camera model";
+    return std::nullopt;
   }
   return w;
 }

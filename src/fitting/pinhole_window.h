@@ -5,7 +5,8 @@
 //     m(q) = (q_x / q_z, q_y / q_z) = A (h - h0) + b                                      (M1)
 // for a 2x2 matrix A and a 2-vector b (the inverse intrinsics; A may hold skew). Build() finds
 // o (the cloud origin or the PCD viewpoint), Q (from the homogeneous fit (p - o) x M h = 0 and
-// the QR factors of M) and (A, b) (least squares), then MEASURES over the cloud
+// the QR factors of M) and (A, b) (least squares), all from a sample of the valid points, then
+// MEASURES over every valid point of the cloud
 //     eps = max_i |m(q_i) - A (h_i - h0) - b|_inf                                        (M2)
 // over the points that fit (M1) to within half a pixel; the others (such as (0, 0, 0) returns)
 // are kept in a short exception list that every query checks one by one.
