@@ -8,6 +8,7 @@
 #include <limits>
 #include <string>
 
+#include "common/lanes.h"
 #include "foothold/common/error.h"
 
 namespace foothold {
@@ -379,18 +380,14 @@ std::array<double, N> SolveCurved(const Curved<N>& c) {
 // distances to rounding.
 constexpr int kBlock = 8;
 
-// kLanes doubles in one register (SSE2, NEON) through the GCC and Clang vector extensions, whose
-// operators act per lane (a scalar operand is broadcast) and whose comparisons give all-ones
-// or zero lanes for `?:`. GCC 12 does not vectorise the scalar form of SolveBlock itself (its
-// selects and its two-dimensional block). Measured with benchmarks/distance_benchmark.cpp
-// (elliptic paraboloid, 500 points with 5 mm of noise): 34 ns per point, against 49 for the
-// scalar form and 55 for SolveCurved alone.
-constexpr int kLanes = 2;
-using Lanes = double __attribute__((vector_size(sizeof(double) * kLanes)));
-using Mask = std::int64_t __attribute__((vector_size(sizeof(double) * kLanes)));
-
-inline Lanes Abs(Lanes v) { return v < 0.0 ? -v : v; }
-inline Lanes Max(Lanes a, Lanes b) { return a > b ? a : b; }
+// SolveBlock is written with internal::Lanes (common/lanes.h): GCC 12 does not vectorise its
+// scalar form itself (its selects and its two-dimensional block). Measured with
+// benchmarks/distance_benchmark.cpp (elliptic paraboloid, 500 points with 5 mm of noise): 34 ns
+// per point, against 49 for the scalar form and 55 for SolveCurved alone.
+using internal::Abs;
+using internal::Lanes;
+using internal::Mask;
+using internal::Max;
 
 template <int N>
 struct SquaredDistanceBlock {
@@ -443,15 +440,14 @@ inline void SolveBlock(SquaredDistanceBlock<N>* block) {
   const std::array<double, N> k = block->k;
   double k_max = 0.0;
   for (int i = 0; i < N; ++i) k_max = std::max(k_max, std::abs(k[i]));
-  for (int j = 0; j < kBlock; j += kLanes) {
+  for (int j = 0; j < kBlock; j += internal::kLanes) {
     Lanes a[N];
     Lanes height = {};
     for (int i = 0; i < N; ++i) {
-      std::memcpy(&a[i], &block->a[i][j], sizeof(Lanes));
+      a[i] = internal::LoadLanes(&block->a[i][j]);
       height += 0.5 * k[i] * a[i] * a[i];
     }
-    Lanes qz;
-    std::memcpy(&qz, &block->qz[j], sizeof(Lanes));
+    const Lanes qz = internal::LoadLanes(&block->qz[j]);
     const Lanes g0 = qz - height;
     const Lanes h = Abs(g0);
     Lanes inv_s[N];
@@ -496,7 +492,7 @@ inline void SolveBlock(SquaredDistanceBlock<N>* block) {
     ok &=
         (1.0 + kx2 + h * k_max) * x_error * x_error <= kEps * lambda2 * lambda2 * (1.0 + kx2) * dg4;
     squared += dz * dz;
-    std::memcpy(&block->squared[j], &squared, sizeof(Lanes));
+    internal::StoreLanes(squared, &block->squared[j]);
     std::memcpy(&block->ok[j], &ok, sizeof(Mask));
   }
 }
