@@ -10,9 +10,9 @@
 
 namespace foothold::cli {
 
-void AddCloudInput(CLI::App* cmd, CloudInput* input) {
-  cmd->add_option("cloud", input->path, "Cloud file: .pcd, .ply, or .png (16-bit depth image)")
-      ->required();
+namespace {
+
+void AddDepthImageOptions(CLI::App* cmd, CloudInput* input) {
   cmd->add_option("--depth-scale", input->depth_scale,
                   "Depth units per meter of a .png (5000 for TUM RGB-D, 1000 for most sensors)")
       ->default_val(1000);
@@ -20,6 +20,21 @@ void AddCloudInput(CLI::App* cmd, CloudInput* input) {
                   "Pinhole intrinsics of a .png, in pixels: fx,fy,cx,cy")
       ->delimiter(',')
       ->expected(4);
+}
+
+}  // namespace
+
+void AddCloudInput(CLI::App* cmd, CloudInput* input) {
+  cmd->add_option("cloud", input->path, "Cloud file: .pcd, .ply, or .png (16-bit depth image)")
+      ->required();
+  AddDepthImageOptions(cmd, input);
+}
+
+void AddCloudInputs(CLI::App* cmd, std::vector<std::string>* paths, CloudInput* input) {
+  cmd->add_option("clouds", *paths,
+                  "Cloud files: .pcd, .ply, or .png (16-bit depth image); several make a batch")
+      ->required();
+  AddDepthImageOptions(cmd, input);
 }
 
 PointCloud ReadCloudInput(const CloudInput& input) {

@@ -24,6 +24,10 @@ struct CloudInput {
 /// Adds the positional `cloud` argument and --depth-scale, --intrinsics to `cmd`.
 void AddCloudInput(CLI::App* cmd, CloudInput* input);
 
+/// Adds the positional `clouds` argument (one or more files) into `paths`, and --depth-scale,
+/// --intrinsics into `input` (its `path` is left for the caller to set per file).
+void AddCloudInputs(CLI::App* cmd, std::vector<std::string>* paths, CloudInput* input);
+
 /// Reads the cloud (cloud_io.h).
 /// @throws std::invalid_argument for a .png without --intrinsics; as ReadCloud otherwise.
 PointCloud ReadCloudInput(const CloudInput& input);

@@ -1,15 +1,18 @@
-// foothold run CLOUD --foot rect:LxW|sphere:R [--seeds N | --seed X,Y,Z ...] [--radius R]
-//                    [--up X,Y,Z] [--heading X,Y,Z] [--max-slope DEG] [--config FILE]
-//                    [--out map.json] [--view map.html] [--png map.png] ...
-// The whole pipeline (pipeline/pipeline.h) on one cloud: the patch map as JSON (map_file.h),
-// and optionally the HTML view and the PNG picture of it.
+// foothold run CLOUD... --foot rect:LxW|sphere:R [--seeds N | --seed X,Y,Z ...] [--radius R]
+//                       [--up X,Y,Z] [--heading X,Y,Z] [--max-slope DEG] [--config FILE]
+//                       [--out map.json] [--view map.html] [--png map.png] ...
+// The whole pipeline (pipeline/pipeline.h) on each cloud: the patch map as JSON (map_file.h),
+// and optionally the HTML view and the PNG picture of it. Several clouds make a batch, whose
+// output names hold {stem} (the cloud's file name without its extension).
 
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -29,7 +32,8 @@ namespace foothold::cli {
 namespace {
 
 struct RunArgs {
-  CloudInput cloud;
+  std::vector<std::string> clouds;
+  CloudInput cloud;  ///< the depth-image options; `path` is set per cloud
   std::string foot;
   std::vector<std::string> seeds;  ///< "x,y,z" each
   std::size_t seed_count = 0;
@@ -117,42 +121,102 @@ PipelineConfig Options(const RunArgs& args) {
   return config;
 }
 
-// Runs the pipeline and writes its outputs; returns whether the map holds any foothold.
-bool RunRun(const RunArgs& args) {
-  const PipelineConfig config = Options(args);
-  const std::unique_ptr<Foot> foot = ParseFoot(*config.foot);
-  const PointCloud cloud = ReadCloudInput(args.cloud);
+constexpr std::string_view kStem = "{stem}";
 
+// `pattern` with every {stem} replaced by `stem`.
+std::string ExpandStem(const std::string& pattern, const std::string& stem) {
+  std::string out = pattern;
+  for (std::size_t at = out.find(kStem); at != std::string::npos;
+       at = out.find(kStem, at + stem.size())) {
+    out.replace(at, kStem.size(), stem);
+  }
+  return out;
+}
+
+// A batch must name each output per cloud: --out is required, and every output holds {stem};
+// two clouds with one stem would write the same files.
+void CheckBatch(const RunArgs& args) {
+  if (args.clouds.size() < 2) return;
+  if (args.out.empty()) {
+    throw CLI::ValidationError("--out",
+                               "a batch of " + std::to_string(args.clouds.size()) +
+                                   " clouds needs --out with {stem}, e.g. maps/{stem}.json");
+  }
+  for (const auto& [name, value] : {std::pair<std::string, const std::string&>{"--out", args.out},
+                                    {"--view", args.view},
+                                    {"--png", args.png}}) {
+    if (!value.empty() && value.find(kStem) == std::string::npos) {
+      throw CLI::ValidationError(name, "\"" + value +
+                                           "\" has no {stem}: every cloud of the batch "
+                                           "would write it");
+    }
+  }
+  std::set<std::string> stems;
+  for (const std::string& path : args.clouds) {
+    const std::string stem = std::filesystem::path(path).stem().string();
+    if (!stems.insert(stem).second) {
+      throw CLI::ValidationError(
+          "clouds", "two clouds have the stem \"" + stem + "\" and would write the same files");
+    }
+  }
+}
+
+// Runs the pipeline on cloud `k` of the batch and writes its outputs; returns whether its map
+// holds any foothold.
+bool RunOne(const RunArgs& args, const PipelineConfig& config, const Foot& foot, std::size_t k) {
+  const std::string& path = args.clouds[k];
+  const bool batch = args.clouds.size() > 1;
+  const std::string stem = std::filesystem::path(path).stem().string();
+  CloudInput input = args.cloud;
+  input.path = path;
+  const PointCloud cloud = ReadCloudInput(input);
+
+  // In a batch the bar's stage names the cloud's place in it, e.g. "2/5 fit".
+  const std::string prefix =
+      batch ? std::to_string(k + 1) + "/" + std::to_string(args.clouds.size()) + " " : "";
   ProgressBar bar;
   PipelineProgress progress;
   if (!args.quiet && isatty(STDERR_FILENO) == 1) {
-    progress = [&bar](std::string_view stage, std::size_t done, std::size_t total) {
-      bar.Update(stage, done, total);
+    progress = [&bar, &prefix](std::string_view stage, std::size_t done, std::size_t total) {
+      bar.Update(prefix + std::string(stage), done, total);
     };
   }
-  const PipelineResult result = RunPipeline(cloud, *foot, config.options, progress);
+  const PipelineResult result = RunPipeline(cloud, foot, config.options, progress);
   bar.Finish();
 
-  const nlohmann::json map = MapFileToJson(result, *foot);
+  const nlohmann::json map = MapFileToJson(result, foot);
   const std::string text = map.dump(2) + "\n";
   if (args.out.empty()) {
     std::cout << text;
   } else {
-    WriteTextFile(args.out, text);
+    WriteTextFile(ExpandStem(args.out, stem), text);
   }
-  if (!args.view.empty()) WriteHtmlView(args.view, cloud, map);
-  if (!args.png.empty()) WritePngView(args.png, cloud, map, args.png_size[0], args.png_size[1]);
+  if (!args.view.empty()) WriteHtmlView(ExpandStem(args.view, stem), cloud, map);
+  if (!args.png.empty()) {
+    WritePngView(ExpandStem(args.png, stem), cloud, map, args.png_size[0], args.png_size[1]);
+  }
 
   if (!args.quiet) {
     const PipelineTimings& t = result.timings;
+    const std::string name = batch ? prefix + path + ": " : "";
     std::fprintf(stderr,
-                 "run: %zu seeds, %zu footholds in the map (%d found); %.1f ms (index %.1f, "
+                 "run: %s%zu seeds, %zu footholds in the map (%d found); %.1f ms (index %.1f, "
                  "seeds %.1f, fit %.1f, contact %.1f, map %.1f)\n",
-                 result.seeds.size(), result.map.patches().size(),
+                 name.c_str(), result.seeds.size(), result.map.patches().size(),
                  map["outcomes"]["foothold"].get<int>(), 1e3 * t.total_s, 1e3 * t.index_s,
                  1e3 * t.seeds_s, 1e3 * t.fit_s, 1e3 * t.contact_s, 1e3 * t.map_s);
   }
   return !result.map.patches().empty();
+}
+
+// Runs every cloud in turn; returns whether every map holds a foothold.
+bool RunRun(const RunArgs& args) {
+  CheckBatch(args);
+  const PipelineConfig config = Options(args);
+  const std::unique_ptr<Foot> foot = ParseFoot(*config.foot);
+  bool all = true;
+  for (std::size_t k = 0; k < args.clouds.size(); ++k) all = RunOne(args, config, *foot, k) && all;
+  return all;
 }
 
 }  // namespace
@@ -163,8 +227,9 @@ void RegisterRun(CLI::App& app) {
       "run",
       "The whole pipeline on a cloud: seeds, neighborhoods, fitted and validated patches, the "
       "foot's contact on each with its positive residual, scores, and the patch map as JSON "
-      "(docs/pipeline.md); optionally an HTML view and a PNG picture of it");
-  AddCloudInput(cmd, &args->cloud);
+      "(docs/pipeline.md); optionally an HTML view and a PNG picture of it. Several clouds make "
+      "a batch: the output names hold {stem}, e.g. --out maps/{stem}.json");
+  AddCloudInputs(cmd, &args->clouds, &args->cloud);
   cmd->add_option("--foot", args->foot, "The foot: rect:LxW or sphere:R (m)");
   CLI::Option* seed = cmd->add_option(
       "--seed", args->seeds,
@@ -198,9 +263,12 @@ void RegisterRun(CLI::App& app) {
   cmd->add_option("--config", args->config,
                   "YAML config with any pipeline option (config/default.yaml lists them); the "
                   "flags override it");
-  cmd->add_option("--out", args->out, "Map file to write (default: stdout)");
-  cmd->add_option("--view", args->view, "Also write a self-contained HTML view of the map");
-  cmd->add_option("--png", args->png, "Also write a PNG picture of the map");
+  cmd->add_option("--out", args->out,
+                  "Map file to write (default: stdout); {stem} is the cloud's file name without "
+                  "its extension (required in a batch)");
+  cmd->add_option("--view", args->view,
+                  "Also write a self-contained HTML view of the map ({stem} as for --out)");
+  cmd->add_option("--png", args->png, "Also write a PNG picture of the map ({stem} as for --out)");
   cmd->add_option("--png-size", args->png_size, "The picture's size in pixels: W,H")
       ->delimiter(',')
       ->expected(2)
@@ -210,7 +278,8 @@ void RegisterRun(CLI::App& app) {
                       "Worker threads (default 0: all cores); the output does not depend on it")
           ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--quiet", args->quiet, "No progress bar and no summary on stderr");
-  // No foothold in the map: exit code kNoFoothold (the map is still written).
+  // No foothold in the map (of any cloud of a batch): exit code kNoFoothold (every map is
+  // still written).
   cmd->callback([args] {
     if (!RunRun(*args)) SetExitCode(kNoFoothold);
   });

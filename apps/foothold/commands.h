@@ -51,9 +51,10 @@ void RegisterContact(CLI::App& app);
 /// in the world frame (z up, m), and its ground truth as JSON (cmd_scene.cpp).
 void RegisterScene(CLI::App& app);
 
-/// `foothold run CLOUD --foot SPEC [--seeds N | --seed X,Y,Z ...] [--radius R] [--up X,Y,Z]
+/// `foothold run CLOUD... --foot SPEC [--seeds N | --seed X,Y,Z ...] [--radius R] [--up X,Y,Z]
 /// [--heading X,Y,Z] [--max-slope DEG] [--config FILE] [--out FILE] [--view FILE] [--png FILE]`:
-/// the whole pipeline, writing the patch map (pipeline/map_file.h; cmd_run.cpp).
+/// the whole pipeline on each cloud, writing its patch map (pipeline/map_file.h; cmd_run.cpp);
+/// the output names of a batch hold {stem}.
 void RegisterRun(CLI::App& app);
 
 }  // namespace foothold::cli

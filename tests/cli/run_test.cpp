@@ -1,6 +1,7 @@
 // End-to-end tests of `foothold run`: the built CLI on the simulated scene, its map file read
 // back by `foothold contact`, the config and flag precedence, the thread-count independence of
-// the output, and its usage and input errors.
+// the output, batches of clouds, and its usage and input errors.
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -27,6 +28,11 @@ class RunCli : public ::testing::Test {
     DepthCamera camera;
     camera.intrinsics = CameraIntrinsics::Scaled(160, 120);
     WriteCloud(SimulateScan(DefaultTerrain(), camera, 3).cloud, *dir_ / "scene.pcd");
+    WriteCloud(SimulateScan(DefaultTerrain(), camera, 4).cloud, *dir_ / "other.pcd");
+    PointCloud line;  // points on a line: no patch fits, so no foothold
+    for (int i = 0; i < 200; ++i) line.points.emplace_back(0.01f * i, 0.0f, 1.0f);
+    line.width = static_cast<std::uint32_t>(line.points.size());
+    WriteCloud(line, *dir_ / "line.pcd");
   }
   static void TearDownTestSuite() {
     fs::remove_all(*dir_);
@@ -153,6 +159,75 @@ TEST_F(RunCli, UsageAndInputErrors) {
       Cli("run " + Path("scene.pcd") + " --foot rect:0.2x0.1 --up 0,0,0");
   EXPECT_EQ(up.exit_code, 3);
   EXPECT_NE(up.err.find("up"), std::string::npos) << up.err;
+}
+
+TEST_F(RunCli, ABatchWritesEachCloudsMapAsASingleRunWould) {
+  const std::string common = " --foot rect:0.20x0.10 --seeds 20 --quiet";
+  ASSERT_EQ(
+      Cli("run " + Path("scene.pcd") + common + " --out " + Path("single-scene.json")).exit_code,
+      0);
+  ASSERT_EQ(
+      Cli("run " + Path("other.pcd") + common + " --out " + Path("single-other.json")).exit_code,
+      0);
+  const test::CommandResult r =
+      Cli("run " + Path("scene.pcd") + " " + Path("other.pcd") + common + " --out " +
+          Path("batch-{stem}.json") + " --png " + Path("batch-{stem}.png") + " --png-size 160,120");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(Read("batch-scene.json"), Read("single-scene.json"));
+  EXPECT_EQ(Read("batch-other.json"), Read("single-other.json"));
+  EXPECT_NE(Read("batch-scene.json"), Read("batch-other.json"));
+  EXPECT_TRUE(fs::is_regular_file(*dir_ / "batch-scene.png"));
+  EXPECT_TRUE(fs::is_regular_file(*dir_ / "batch-other.png"));
+
+  // Without --quiet, one summary line per cloud, named by its place and file.
+  const test::CommandResult loud =
+      Cli("run " + Path("scene.pcd") + " " + Path("other.pcd") +
+          " --foot rect:0.20x0.10 --seeds 20 --out " + Path("loud-{stem}.json"));
+  ASSERT_EQ(loud.exit_code, 0) << loud.err;
+  EXPECT_NE(loud.err.find("run: 1/2 " + (*dir_ / "scene.pcd").string() + ": 20 seeds"),
+            std::string::npos)
+      << loud.err;
+  EXPECT_NE(loud.err.find("run: 2/2 " + (*dir_ / "other.pcd").string() + ": 20 seeds"),
+            std::string::npos)
+      << loud.err;
+}
+
+TEST_F(RunCli, ABatchExits1WhenAnyCloudHasNoFootholdAndStillWritesEveryMap) {
+  const test::CommandResult r =
+      Cli("run " + Path("scene.pcd") + " " + Path("line.pcd") +
+          " --foot rect:0.20x0.10 --seeds 10 --quiet --out " + Path("mixed-{stem}.json"));
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_FALSE(nlohmann::json::parse(Read("mixed-scene.json"))["patches"].empty());
+  EXPECT_TRUE(nlohmann::json::parse(Read("mixed-line.json"))["patches"].empty());
+}
+
+TEST_F(RunCli, BatchUsageAndInputErrors) {
+  const std::string two = "run " + Path("scene.pcd") + " " + Path("other.pcd") +
+                          " --foot rect:0.2x0.1 --seeds 3 --quiet";
+  // Every output must be named per cloud: --out is required and holds {stem}, as do --view and
+  // --png; two clouds with one stem would write the same files.
+  const test::CommandResult stdout_batch = Cli(two);
+  EXPECT_EQ(stdout_batch.exit_code, 2);
+  EXPECT_NE(stdout_batch.err.find("{stem}"), std::string::npos) << stdout_batch.err;
+  const test::CommandResult fixed = Cli(two + " --out " + Path("one.json"));
+  EXPECT_EQ(fixed.exit_code, 2);
+  EXPECT_NE(fixed.err.find("has no {stem}"), std::string::npos) << fixed.err;
+  EXPECT_EQ(Cli(two + " --out " + Path("{stem}.json") + " --view " + Path("one.html")).exit_code,
+            2);
+  EXPECT_EQ(Cli(two + " --out " + Path("{stem}.json") + " --png " + Path("one.png")).exit_code, 2);
+  const test::CommandResult same = Cli("run " + Path("scene.pcd") + " " + Path("scene.pcd") +
+                                       " --foot rect:0.2x0.1 --out " + Path("{stem}.json"));
+  EXPECT_EQ(same.exit_code, 2);
+  EXPECT_NE(same.err.find("\"scene\""), std::string::npos) << same.err;
+  EXPECT_FALSE(fs::exists(*dir_ / "scene.json"));
+  // A cloud that cannot be read stops the batch with an input error naming it, after the maps
+  // of the clouds before it.
+  const test::CommandResult missing =
+      Cli("run " + Path("scene.pcd") + " " + Path("missing.pcd") +
+          " --foot rect:0.2x0.1 --seeds 3 --quiet --out " + Path("partial-{stem}.json"));
+  EXPECT_EQ(missing.exit_code, 3);
+  EXPECT_NE(missing.err.find("missing.pcd"), std::string::npos) << missing.err;
+  EXPECT_TRUE(fs::is_regular_file(*dir_ / "partial-scene.json"));
 }
 
 }  // namespace
