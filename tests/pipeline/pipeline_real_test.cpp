@@ -10,7 +10,9 @@
 // pipeline at --max-slope 90), sensor at (-0.029, -0.007, 0.088); 0000_cloud.pcd is IMU-levelled
 // with +x down, so up = (-1, 0, 0); region_growing_rgb_tutorial.pcd is a camera-frame cloud (y
 // down, z forward) of a tilted camera whose floor normal is (0.066, -0.844, -0.532) (measured the
-// same way), viewpoint the camera (the origin).
+// same way), viewpoint the camera (the origin); table_scene_mug_stereo_textured.pcd is a
+// camera-frame stereo cloud whose table top has the normal (0.013, -0.836, -0.549) (measured the
+// same way).
 #include <algorithm>
 #include <iostream>
 #include <memory>
@@ -144,6 +146,37 @@ TEST(PipelineReal, CarpetedStairGivesCurvedPatchesAndPartialContacts) {
   EXPECT_GE(s.footholds, 10);
   EXPECT_GE(s.curved, s.footholds / 2);
   EXPECT_GE(s.partial, s.footholds / 4);
+}
+
+// A stereo cloud of a table top with a mug, 1 m from the camera, with holes where the stereo
+// matching found no texture (and behind the mug): the coverage test rejects most neighborhoods
+// (measured: 201 of 300 seeds, each over a real hole), and what is left on the table are level,
+// nearly flat patches (noise-level curvature makes most cylindric) with ~1 mm residuals and
+// stable contacts. Measured at 300 seeds: 4 footholds in the map, residuals 0.8-5.1 mm, positive
+// residuals 0.6-0.7 mm.
+TEST(PipelineReal, TableTopGivesLevelFlatFootholds) {
+  FOOTHOLD_REAL_DATA_FILE(path, "table_scene_mug_stereo_textured.pcd");
+  PipelineOptions options;
+  options.seed_count = 300;
+  options.up_W = Eigen::Vector3d(0.013, -0.836, -0.549);
+  options.threads = 0;
+  const PipelineResult result = RunOn(path, options);
+  const Summary table = Summarize(result, [](const SeedResult& s) {
+    return s.slope_rad < 5.0 * M_PI / 180.0 && s.contact->contact->X_WS.t().z() < 1.15;
+  });
+  EXPECT_GE(table.footholds, 3);
+  int flat = 0;
+  for (const SeedResult& seed : result.seeds) {
+    if (!seed.map_index.has_value() || seed.slope_rad >= 5.0 * M_PI / 180.0) continue;
+    const Contact& contact = *seed.contact->contact;
+    if (contact.X_WS.t().z() >= 1.15) continue;
+    EXPECT_TRUE(contact.stable);
+    EXPECT_LT(contact.residual->rms_m, 0.002);
+    const Patch& patch = *seed.fit.fit.patch;
+    const double bend = patch.k().cwiseAbs().maxCoeff() * patch.boundary().CircumscribedRadius();
+    flat += seed.fit.fit.rms_distance_m < 0.002 && bend < 0.2;
+  }
+  EXPECT_GE(flat, table.footholds - 1);
 }
 
 TEST(PipelineReal, SameRandomSeedAndAnyThreadCountGiveTheSameMap) {
