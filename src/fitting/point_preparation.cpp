@@ -6,7 +6,6 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
-#include "outer_product.h"
 
 namespace foothold::internal {
 
@@ -54,12 +53,28 @@ PreparedPoints PreparePoints(std::span<const Eigen::Vector3d> points_W, const Fi
     for (const Eigen::Vector3d& p : kept) m += p;
   }
   m /= n;
-  Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
+  // The scatter matrix in six scalar sums (the products and order of AddOuterLower): an Eigen
+  // vector p - m here is stored and reloaded across two stores, which stalls store forwarding
+  // (perf: 60% of this function at 500 points).
+  double sxx = 0.0;
+  double syx = 0.0;
+  double szx = 0.0;
+  double syy = 0.0;
+  double szy = 0.0;
+  double szz = 0.0;
   for (const Eigen::Vector3d& p : kept) {
-    const Eigen::Vector3d d = p - m;
-    AddOuterLower(&S, d, 1.0);
+    const double dx = p.x() - m.x();
+    const double dy = p.y() - m.y();
+    const double dz = p.z() - m.z();
+    sxx += dx * dx;
+    syx += dx * dy;
+    szx += dx * dz;
+    syy += dy * dy;
+    szy += dy * dz;
+    szz += dz * dz;
   }
-  SymmetrizeFromLower(&S);
+  Eigen::Matrix3d S;
+  S << sxx, syx, szx, syx, syy, szy, szx, szy, szz;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
   eigen.computeDirect(S);
   const Eigen::Vector3d lambda = eigen.eigenvalues().cwiseMax(0.0);
