@@ -2,21 +2,25 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "foothold/common/error.h"
 
 namespace foothold {
+namespace {
 
-PositiveResidual ComputePositiveResidual(const Foot& foot, const Pose& X_WS,
-                                         std::span<const Eigen::Vector3f> cloud_W,
-                                         double threshold_m) {
+// The residual over point(0), .., point(n - 1).
+template <typename PointAt>
+PositiveResidual Compute(const Foot& foot, const Pose& X_WS, std::size_t n, PointAt point,
+                         double threshold_m) {
   RequireValue(std::isfinite(threshold_m) && threshold_m >= 0.0, "positive residual threshold",
                threshold_m, "must be finite and >= 0 (m)");
   PositiveResidual out;
   out.threshold_m = threshold_m;
   double sum_sq = 0.0;
   double highest = -std::numeric_limits<double>::infinity();
-  for (const Eigen::Vector3f& p : cloud_W) {
+  for (std::size_t k = 0; k < n; ++k) {
+    const Eigen::Vector3f& p = point(k);
     if (!p.allFinite()) continue;
     const Eigen::Vector3d p_S = X_WS.ToLocal(p.cast<double>());
     const Eigen::Vector2d xy = p_S.head<2>();
@@ -33,6 +37,30 @@ PositiveResidual ComputePositiveResidual(const Foot& foot, const Pose& X_WS,
   if (out.points_above > 0) out.rms_m = std::sqrt(sum_sq / static_cast<double>(out.points_above));
   out.risky = out.rms_m > threshold_m;
   return out;
+}
+
+}  // namespace
+
+PositiveResidual ComputePositiveResidual(const Foot& foot, const Pose& X_WS,
+                                         std::span<const Eigen::Vector3f> cloud_W,
+                                         double threshold_m) {
+  return Compute(
+      foot, X_WS, cloud_W.size(),
+      [&](std::size_t k) -> const Eigen::Vector3f& { return cloud_W[k]; }, threshold_m);
+}
+
+PositiveResidual ComputePositiveResidual(const Foot& foot, const Pose& X_WS,
+                                         std::span<const Eigen::Vector3f> cloud_W,
+                                         std::span<const std::size_t> indices, double threshold_m) {
+  for (std::size_t k = 0; k < indices.size(); ++k) {
+    if (indices[k] >= cloud_W.size()) {
+      ThrowInvalid("indices[" + std::to_string(k) + "]", std::to_string(indices[k]),
+                   "must be < cloud_W.size() = " + std::to_string(cloud_W.size()));
+    }
+  }
+  return Compute(
+      foot, X_WS, indices.size(),
+      [&](std::size_t k) -> const Eigen::Vector3f& { return cloud_W[indices[k]]; }, threshold_m);
 }
 
 }  // namespace foothold

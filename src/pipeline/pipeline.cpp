@@ -140,11 +140,8 @@ void AnalyzeSeed(const PointCloud& cloud, const NeighborhoodIndex& index, const 
   // The positive residual against the cloud points near the sole (pipeline_options.h).
   std::vector<std::size_t> near;
   index.Radius(contact.X_WS.t(), reach_ball_m, &near);
-  std::vector<Eigen::Vector3f> near_W;
-  near_W.reserve(near.size());
-  for (const std::size_t i : near) near_W.push_back(cloud.points[i]);
   contact.residual =
-      ComputePositiveResidual(foot, contact.X_WS, near_W, options.residual_threshold_m);
+      ComputePositiveResidual(foot, contact.X_WS, cloud.points, near, options.residual_threshold_m);
   out->score = ScoreFoothold(contact.residual->rms_m, contact.stable, contact.support.margin_m,
                              out->slope_rad, options.max_slope_deg * M_PI / 180.0,
                              fit.rms_distance_m, options.fit.max_residual_m, options.score);

@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <random>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -102,10 +104,47 @@ TEST(PositiveResidual, EmptyAndBelowOnly) {
   EXPECT_NEAR(r.max_height_m, -0.001, 1e-9);
 }
 
+TEST(PositiveResidual, IndexedPointsEqualTheCopiedPoints) {
+  std::mt19937 rng(31);
+  const RectangularFoot foot(0.2, 0.1);
+  const Pose X_WS(Eigen::Vector3d(0.1, -0.3, 0.2), Eigen::Vector3d(0.5, -0.2, 1.0));
+  const Expected e = MakeCloud(foot, X_WS, 0.15, rng);
+  // Any order, repeats, and the invalid points at the end.
+  std::uniform_int_distribution<std::size_t> pick(0, e.cloud_W.size() - 1);
+  std::vector<std::size_t> indices;
+  std::vector<Eigen::Vector3f> copied;
+  for (int i = 0; i < 2000; ++i) {
+    indices.push_back(pick(rng));
+    copied.push_back(e.cloud_W[indices.back()]);
+  }
+  indices.push_back(e.cloud_W.size() - 1);
+  copied.push_back(e.cloud_W.back());
+  const PositiveResidual a = ComputePositiveResidual(foot, X_WS, e.cloud_W, indices, 0.002);
+  const PositiveResidual b = ComputePositiveResidual(foot, X_WS, copied, 0.002);
+  EXPECT_GT(a.points_above, 100u);
+  EXPECT_EQ(a.points_in_footprint, b.points_in_footprint);
+  EXPECT_EQ(a.points_above, b.points_above);
+  EXPECT_EQ(a.rms_m, b.rms_m);
+  EXPECT_EQ(a.max_height_m, b.max_height_m);
+  EXPECT_EQ(a.risky, b.risky);
+  // An index past the cloud is an error naming it.
+  indices[7] = e.cloud_W.size();
+  try {
+    ComputePositiveResidual(foot, X_WS, e.cloud_W, indices);
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("indices[7]"), std::string::npos) << error.what();
+  }
+}
+
 TEST(PositiveResidual, BadThresholdThrows) {
   const RectangularFoot foot(0.2, 0.1);
   EXPECT_THROW(ComputePositiveResidual(foot, Pose(), {}, -1e-3), std::invalid_argument);
   EXPECT_THROW(ComputePositiveResidual(foot, Pose(), {}, NAN), std::invalid_argument);
+  const std::vector<Eigen::Vector3f> none;
+  const std::vector<std::size_t> no_indices;
+  EXPECT_THROW(ComputePositiveResidual(foot, Pose(), none, no_indices, -1e-3),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -38,4 +38,12 @@ PositiveResidual ComputePositiveResidual(const Foot& foot, const Pose& X_WS,
                                          std::span<const Eigen::Vector3f> cloud_W,
                                          double threshold_m = kDefaultPositiveResidualThreshold_m);
 
+/// The same over the points cloud_W[i] for i in `indices` (such as a radius search's result),
+/// without copying them: equal to the call above on those points in that order.
+/// @throws std::invalid_argument as above, or naming the first index >= cloud_W.size().
+PositiveResidual ComputePositiveResidual(const Foot& foot, const Pose& X_WS,
+                                         std::span<const Eigen::Vector3f> cloud_W,
+                                         std::span<const std::size_t> indices,
+                                         double threshold_m = kDefaultPositiveResidualThreshold_m);
+
 }  // namespace foothold
