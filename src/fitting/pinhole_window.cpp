@@ -15,10 +15,12 @@ namespace {
 constexpr double kMaxExceptionFraction = 0.05;
 // A point fits (M1) when its residual is at most this many pixels.
 constexpr double kInlierPixels = 0.5;
-// The model's parameters (Q, A, b) come from this many valid points, a uniform stride through
-// the image. Only eps, z_min and the exceptions, which the bound relies on, are measured on every
+// The model's parameters (Q, A, b) come from the valid points among about this many pixels, a
+// uniform stride through the image. Only eps, z_min and the exceptions, which the bound relies on, are measured on every
 // point (Measure), so the sample changes how tight the window is, never what it finds.
 constexpr std::size_t kModelFitPoints = 8192;
+// The fewest valid points a camera model is estimated from.
+constexpr std::size_t kMinValidPoints = 100;
 
 struct Candidate {
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();
@@ -143,17 +145,20 @@ std::optional<PinholeWindow> PinholeWindow::Build(const PointCloud& cloud, std::
   const int width = static_cast<int>(cloud.width);
   const int height = static_cast<int>(cloud.height);
   const std::vector<Eigen::Vector3f>& points = cloud.points;
-  std::size_t valid_count = 0;
-  for (const Eigen::Vector3f& p : points) valid_count += IsValidPoint(p) ? 1 : 0;
-  if (valid_count < 100) {
+  // The sample: the valid points among every stride-th pixel, else (too few of those) all valid
+  // points.
+  std::vector<std::size_t> sample;
+  for (std::size_t stride :
+       {std::max<std::size_t>(1, points.size() / kModelFitPoints), std::size_t{1}}) {
+    sample.clear();
+    for (std::size_t i = 0; i < points.size(); i += stride) {
+      if (IsValidPoint(points[i])) sample.push_back(i);
+    }
+    if (sample.size() >= kMinValidPoints) break;
+  }
+  if (sample.size() < kMinValidPoints) {
     *why = "fewer than 100 valid points to estimate the camera";
     return std::nullopt;
-  }
-  const std::size_t stride = std::max<std::size_t>(1, valid_count / kModelFitPoints);
-  std::vector<std::size_t> sample;
-  sample.reserve(valid_count / stride + 1);
-  for (std::size_t i = 0, k = 0; i < points.size(); ++i) {
-    if (IsValidPoint(points[i]) && k++ % stride == 0) sample.push_back(i);
   }
 
   // The camera at the cloud's origin, else at its viewpoint (tried only when the origin leaves
@@ -176,10 +181,12 @@ std::optional<PinholeWindow> PinholeWindow::Build(const PointCloud& cloud, std::
   }
 
   // Measure (M2) over every valid point: the inliers go to the grid, the rest to the exceptions.
+  // Written without a division per point: with q_z > 0, |m - p|_inf <= t is
+  // max(|q_x - q_z p_x|, |q_y - q_z p_y|) <= t q_z, and eps only needs the residual of an inlier
+  // that raises it (up to rounding, which the window's one-pixel margin covers).
   PinholeWindow w;
   w.width_ = width;
   w.height_ = height;
-  w.valid_count_ = valid_count;
   w.origin_ = best->origin;
   w.Q_ = best->Q;
   w.A_ = best->A;
@@ -188,23 +195,40 @@ std::optional<PinholeWindow> PinholeWindow::Build(const PointCloud& cloud, std::
   w.h0_ = best->h0;
   w.eps_ = 0.0;
   w.z_min_ = std::numeric_limits<double>::infinity();
-  const float nan = std::numeric_limits<float>::quiet_NaN();
-  w.grid_.assign(points.size(), Eigen::Vector3f::Constant(nan));
+  const Eigen::Vector3f nan = Eigen::Vector3f::Constant(std::numeric_limits<float>::quiet_NaN());
+  w.grid_.resize(points.size());
   const Eigen::Matrix3d R = best->Q.transpose();
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    if (!IsValidPoint(points[i])) continue;
-    const Eigen::Vector3d q = R * (points[i].cast<double>() - w.origin_);
-    const Eigen::Vector2d m(q.x() / q.z(), q.y() / q.z());
-    const double residual = (m - w.A_ * Pixel(i, width, w.h0_) - w.b_).cwiseAbs().maxCoeff();
-    if (q.z() > 0.0 && residual <= best->tolerance) {
-      w.grid_[i] = points[i];
-      w.eps_ = std::max(w.eps_, residual);
-      w.z_min_ = std::min(w.z_min_, q.z());
-    } else {
-      w.exceptions_.push_back(i);
-      w.exception_points_.push_back(points[i]);
+  const double tolerance = best->tolerance;
+  std::size_t valid_count = 0;
+  for (int row = 0; row < height; ++row) {
+    const std::size_t base = static_cast<std::size_t>(row) * static_cast<std::size_t>(width);
+    // The model's m at (0, row), and its step per column.
+    const Eigen::Vector2d start = w.A_ * Eigen::Vector2d(-w.h0_.x(), row - w.h0_.y()) + w.b_;
+    const Eigen::Vector2d step = w.A_.col(0);
+    for (int col = 0; col < width; ++col) {
+      const std::size_t i = base + static_cast<std::size_t>(col);
+      const Eigen::Vector3f& p = points[i];
+      if (!IsValidPoint(p)) {
+        w.grid_[i] = nan;
+        continue;
+      }
+      ++valid_count;
+      const Eigen::Vector3d q = R * (p.cast<double>() - w.origin_);
+      const Eigen::Vector2d predicted = start + static_cast<double>(col) * step;
+      const double scaled = std::max(std::abs(q.x() - q.z() * predicted.x()),
+                                     std::abs(q.y() - q.z() * predicted.y()));
+      if (q.z() > 0.0 && scaled <= tolerance * q.z()) {
+        w.grid_[i] = p;
+        if (scaled > w.eps_ * q.z()) w.eps_ = std::max(w.eps_, scaled / q.z());
+        w.z_min_ = std::min(w.z_min_, q.z());
+      } else {
+        w.grid_[i] = nan;
+        w.exceptions_.push_back(i);
+        w.exception_points_.push_back(p);
+      }
     }
   }
+  w.valid_count_ = valid_count;
   const double exception_fraction =
       static_cast<double>(w.exceptions_.size()) / static_cast<double>(valid_count);
   if (!(exception_fraction <= kMaxExceptionFraction)) {
