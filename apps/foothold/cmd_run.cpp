@@ -185,11 +185,10 @@ bool RunOne(const RunArgs& args, const PipelineConfig& config, const Foot& foot,
   bar.Finish();
 
   const nlohmann::json map = MapFileToJson(result, foot);
-  const std::string text = map.dump(2) + "\n";
   if (args.out.empty()) {
-    std::cout << text;
+    std::cout << MapFileText(map);
   } else {
-    WriteTextFile(ExpandStem(args.out, stem), text);
+    WriteMapFile(ExpandStem(args.out, stem), map);
   }
   if (!args.view.empty()) WriteHtmlView(ExpandStem(args.view, stem), cloud, map);
   if (!args.png.empty()) {

@@ -44,11 +44,6 @@ T FromKeywords(const py::kwargs& kwargs, const char* type_name, Validate validat
   return options;
 }
 
-// The map file's text, as `foothold run --out` writes it.
-std::string MapFileText(const PipelineResult& result, const Foot& foot) {
-  return MapFileToJson(result, foot).dump(2) + "\n";
-}
-
 void BindOptions(py::module_& m) {
   py::enum_<SeedMethod>(m, "SeedMethod", "How the pipeline picks its seeds when none are given.")
       .value("spread", SeedMethod::kSpread,
@@ -317,7 +312,8 @@ void BindResults(py::module_& m) {
           "The map file's JSON (what `foothold run --out` writes) for this result of "
           "run_pipeline with `foot`, as a dict: foot, up, cell_size, radius, viewpoint, seeds, "
           "outcomes and the patches (docs/pipeline.md).")
-      .def("to_json_text", &MapFileText, py::arg("foot"),
+      .def("to_json_text", py::overload_cast<const PipelineResult&, const Foot&>(&MapFileText),
+           py::arg("foot"),
            "The map file's text, as `foothold run --out` writes it (2-space indented, "
            "newline-terminated).");
 
@@ -356,15 +352,12 @@ void BindMapFiles(py::module_& m) {
   m.def("read_map_file", &ReadMapFile, py::arg("path"),
         "Reads a map file (`foothold run --out`, write_map_file). Raises ParseError naming the "
         "file for bad JSON or content.");
-  m.def(
-      "write_map_file",
-      [](const std::filesystem::path& path, const PipelineResult& result, const Foot& foot) {
-        py::module_::import("pathlib").attr("Path")(path).attr("write_text")(
-            MapFileText(result, foot), py::arg("encoding") = "utf-8");
-      },
-      py::arg("path"), py::arg("result"), py::arg("foot"),
-      "Writes result.to_json_text(foot) to `path` (the file `foothold run --out` writes), "
-      "replacing it. Raises OSError if it cannot be written.");
+  m.def("write_map_file",
+        py::overload_cast<const std::filesystem::path&, const PipelineResult&, const Foot&>(
+            &WriteMapFile),
+        py::arg("path"), py::arg("result"), py::arg("foot"),
+        "Writes result.to_json_text(foot) to `path` (the file `foothold run --out` writes), "
+        "replacing it. Raises RuntimeError naming the file if it cannot be written.");
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "foothold/pipeline/map_file.h"
 
+#include <span>
 #include <stdexcept>
 #include <string>
 
@@ -39,6 +40,22 @@ nlohmann::json MapFileToJson(const PipelineResult& result, const Foot& foot) {
   out["outcomes"] = outcomes;
   out["patches"] = std::move(map["patches"]);
   return out;
+}
+
+std::string MapFileText(const nlohmann::json& map_file) { return map_file.dump(2) + "\n"; }
+
+std::string MapFileText(const PipelineResult& result, const Foot& foot) {
+  return MapFileText(MapFileToJson(result, foot));
+}
+
+void WriteMapFile(const std::filesystem::path& path, const nlohmann::json& map_file) {
+  const std::string text = MapFileText(map_file);
+  internal::WriteFileBytes(path, std::as_bytes(std::span<const char>(text)));
+}
+
+void WriteMapFile(const std::filesystem::path& path, const PipelineResult& result,
+                  const Foot& foot) {
+  WriteMapFile(path, MapFileToJson(result, foot));
 }
 
 MapFile MapFileFromJson(const nlohmann::json& json) {

@@ -2,7 +2,10 @@
 #include "foothold/pipeline/map_file.h"
 
 #include <fstream>
+#include <iterator>
 #include <memory>
+#include <stdexcept>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -63,8 +66,22 @@ TEST_F(MapFileTest, RoundTrips) {
   EXPECT_EQ(back.map.ToJson(), result_->map.ToJson());
   EXPECT_EQ(back.extra["seeds"], 40);
   const std::filesystem::path dir = test::MakeTempDir("map_file");
-  std::ofstream(dir / "map.json") << json_.dump(2);
+  WriteMapFile(dir / "map.json", *result_, *foot_);
   EXPECT_EQ(ReadMapFile(dir / "map.json").map.ToJson(), result_->map.ToJson());
+  // The text: the JSON indented by 2 with a final newline, from the result or its JSON.
+  std::ifstream in(dir / "map.json", std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text, json_.dump(2) + "\n");
+  EXPECT_EQ(MapFileText(*result_, *foot_), text);
+  EXPECT_EQ(MapFileText(json_), text);
+  WriteMapFile(dir / "again.json", json_);
+  EXPECT_EQ(ReadMapFile(dir / "again.json").map.ToJson(), result_->map.ToJson());
+  try {
+    WriteMapFile(dir / "no-such-dir" / "map.json", json_);
+    ADD_FAILURE() << "no throw";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no-such-dir"), std::string::npos) << e.what();
+  }
   // A patch file: every foothold reads back as a patch with its fields.
   const PatchFile patches = ReadPatches(dir / "map.json");
   ASSERT_EQ(patches.patches.size(), json_["patches"].size());

@@ -266,6 +266,9 @@ def test_map_files_round_trip(tmp_path):
     assert from_dict.map.to_json() == read.map.to_json()
     # A map file is a patch file: the patch reader takes it too.
     assert len(foothold.read_patches(path).patches) == len(result.map.patches) > 0
+    # A file that cannot be written: the library's error, naming it.
+    with pytest.raises(RuntimeError, match="no-such-dir"):
+        foothold.write_map_file(tmp_path / "no-such-dir" / "map.json", result, foot)
 
 
 def test_seed_fit_json_is_the_fit_json():

@@ -36,6 +36,19 @@ namespace foothold {
 /// The map file's JSON for `result` of RunPipeline with `foot`.
 nlohmann::json MapFileToJson(const PipelineResult& result, const Foot& foot);
 
+/// The text of a map file's JSON: indented by 2 spaces, with a final newline (what
+/// `foothold run --out` writes).
+std::string MapFileText(const nlohmann::json& map_file);
+/// MapFileText(MapFileToJson(result, foot)).
+std::string MapFileText(const PipelineResult& result, const Foot& foot);
+
+/// Writes MapFileText(map_file) to `path`, replacing it.
+/// @throws std::runtime_error naming the file if it cannot be written.
+void WriteMapFile(const std::filesystem::path& path, const nlohmann::json& map_file);
+/// WriteMapFile(path, MapFileToJson(result, foot)).
+void WriteMapFile(const std::filesystem::path& path, const PipelineResult& result,
+                  const Foot& foot);
+
 /// A map file read back.
 struct MapFile {
   std::string foot;  ///< The foot's text form ("" when the file has none).
