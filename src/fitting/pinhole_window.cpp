@@ -1,6 +1,7 @@
 #include "fitting/pinhole_window.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -16,8 +17,9 @@ constexpr double kMaxExceptionFraction = 0.05;
 // A point fits (M1) when its residual is at most this many pixels.
 constexpr double kInlierPixels = 0.5;
 // The model's parameters (Q, A, b) come from the valid points among about this many pixels, a
-// uniform stride through the image. Only eps, z_min and the exceptions, which the bound relies on, are measured on every
-// point (Measure), so the sample changes how tight the window is, never what it finds.
+// uniform stride through the image. Only eps, z_min and the exceptions, which the bound relies on,
+// are measured on every point (Measure), so the sample changes how tight the window is, never what
+// it finds.
 constexpr std::size_t kModelFitPoints = 8192;
 // The fewest valid points a camera model is estimated from.
 constexpr std::size_t kMinValidPoints = 100;
@@ -280,11 +282,23 @@ void PinholeWindow::Radius(const Eigen::Vector3d& center, double radius_m,
     const int c1 = last_index(col_hi, width_);
     const int r0 = first_index(row_lo, height_);
     const int r1 = last_index(row_hi, height_);
+    // Each run of up to kChunk pixels is tested without a branch into a local buffer (the
+    // count advances by the predicate), then appended: a push_back per hit reloads the
+    // vector's end on every pixel and mispredicts at the ball's edges.
+    constexpr int kChunk = 256;
+    std::array<std::size_t, kChunk> hits;
+    const Eigen::Vector3d c = center;
     for (int row = r0; row <= r1; ++row) {
       const std::size_t base = static_cast<std::size_t>(row) * static_cast<std::size_t>(width_);
-      for (int col = c0; col <= c1; ++col) {
-        const std::size_t i = base + static_cast<std::size_t>(col);
-        if (WithinRadius(grid_[i], center, r2)) out->push_back(i);
+      for (int start = c0; start <= c1; start += kChunk) {
+        const int end = std::min(c1 + 1, start + kChunk);
+        std::size_t count = 0;
+        for (int col = start; col < end; ++col) {
+          const std::size_t i = base + static_cast<std::size_t>(col);
+          hits[count] = i;
+          count += WithinRadius(grid_[i], c, r2) ? 1 : 0;
+        }
+        out->insert(out->end(), hits.begin(), hits.begin() + static_cast<std::ptrdiff_t>(count));
       }
     }
   }
