@@ -5,13 +5,15 @@
 #include <string>
 
 #include "foothold/common/error.h"
+#include "foothold/contact/rectangular_foot.h"
 
 namespace foothold {
 namespace {
 
-// The residual over point(0), .., point(n - 1).
-template <typename PointAt>
-PositiveResidual Compute(const Foot& foot, const Pose& X_WS, std::size_t n, PointAt point,
+// The residual over point(0), .., point(n - 1). FootType is the foot's dynamic type when it is a
+// final class (Dispatch), so that its per-point InFootprint and SoleHeight inline.
+template <typename FootType, typename PointAt>
+PositiveResidual Compute(const FootType& foot, const Pose& X_WS, std::size_t n, PointAt point,
                          double threshold_m) {
   RequireValue(std::isfinite(threshold_m) && threshold_m >= 0.0, "positive residual threshold",
                threshold_m, "must be finite and >= 0 (m)");
@@ -39,12 +41,22 @@ PositiveResidual Compute(const Foot& foot, const Pose& X_WS, std::size_t n, Poin
   return out;
 }
 
+// Compute with the rectangular sole's type known (the common foot), else through Foot.
+template <typename PointAt>
+PositiveResidual Dispatch(const Foot& foot, const Pose& X_WS, std::size_t n, PointAt point,
+                          double threshold_m) {
+  if (const auto* rect = dynamic_cast<const RectangularFoot*>(&foot)) {
+    return Compute(*rect, X_WS, n, point, threshold_m);
+  }
+  return Compute(foot, X_WS, n, point, threshold_m);
+}
+
 }  // namespace
 
 PositiveResidual ComputePositiveResidual(const Foot& foot, const Pose& X_WS,
                                          std::span<const Eigen::Vector3f> cloud_W,
                                          double threshold_m) {
-  return Compute(
+  return Dispatch(
       foot, X_WS, cloud_W.size(),
       [&](std::size_t k) -> const Eigen::Vector3f& { return cloud_W[k]; }, threshold_m);
 }
@@ -58,7 +70,7 @@ PositiveResidual ComputePositiveResidual(const Foot& foot, const Pose& X_WS,
                    "must be < cloud_W.size() = " + std::to_string(cloud_W.size()));
     }
   }
-  return Compute(
+  return Dispatch(
       foot, X_WS, indices.size(),
       [&](std::size_t k) -> const Eigen::Vector3f& { return cloud_W[indices[k]]; }, threshold_m);
 }

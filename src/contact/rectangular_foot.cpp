@@ -72,12 +72,6 @@ ContactSet RectangularFoot::Localize(const Patch& patch, double yaw_rad,
   return internal::PolygonSoleContact(patch, corners_L, tolerance_m);
 }
 
-bool RectangularFoot::InFootprint(const Eigen::Vector2d& p_S) const {
-  return std::abs(p_S.x()) <= 0.5 * length_m_ && std::abs(p_S.y()) <= 0.5 * width_m_;
-}
-
-double RectangularFoot::SoleHeight(const Eigen::Vector2d& /*p_S*/) const { return 0.0; }
-
 double RectangularFoot::FootprintRadius() const { return 0.5 * std::hypot(length_m_, width_m_); }
 
 std::vector<Eigen::Vector2d> RectangularFoot::FootprintOutline(int /*samples*/) const {

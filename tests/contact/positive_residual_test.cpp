@@ -2,6 +2,7 @@
 #include "foothold/contact/positive_residual.h"
 
 #include <cmath>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -135,6 +136,58 @@ TEST(PositiveResidual, IndexedPointsEqualTheCopiedPoints) {
   } catch (const std::invalid_argument& error) {
     EXPECT_NE(std::string(error.what()).find("indices[7]"), std::string::npos) << error.what();
   }
+}
+
+// A Foot that forwards to another through the virtual interface only: the residual of a
+// RectangularFoot (computed with its type known) must equal the one through Foot.
+class Forwarding final : public Foot {
+ public:
+  explicit Forwarding(const Foot& foot) : foot_(foot) {}
+  std::string_view Kind() const override { return foot_.Kind(); }
+  std::string Description() const override { return foot_.Description(); }
+  std::unique_ptr<Foot> Clone() const override { return foot_.Clone(); }
+  bool Contained(const Boundary& b, double yaw, const Eigen::Vector2d& o) const override {
+    return foot_.Contained(b, yaw, o);
+  }
+  std::vector<YawInterval> YawIntervals(const Boundary& b,
+                                        const Eigen::Vector2d& o) const override {
+    return foot_.YawIntervals(b, o);
+  }
+  ContactSet Localize(const Patch& p, double yaw, const Eigen::Vector2d& o,
+                      double tolerance) const override {
+    return foot_.Localize(p, yaw, o, tolerance);
+  }
+  bool InFootprint(const Eigen::Vector2d& p) const override { return foot_.InFootprint(p); }
+  double SoleHeight(const Eigen::Vector2d& p) const override { return foot_.SoleHeight(p); }
+  double FootprintRadius() const override { return foot_.FootprintRadius(); }
+  std::vector<Eigen::Vector2d> FootprintOutline(int samples) const override {
+    return foot_.FootprintOutline(samples);
+  }
+  bool IsStable(const SupportPolygon& s) const override { return foot_.IsStable(s); }
+
+ private:
+  const Foot& foot_;
+};
+
+TEST(PositiveResidual, TheRectangularSoleEqualsItsVirtualInterface) {
+  std::mt19937 rng(32);
+  const RectangularFoot foot(0.2, 0.1);
+  const Forwarding generic(foot);
+  const Pose X_WS(Eigen::Vector3d(-0.4, 0.2, 0.1), Eigen::Vector3d(0.0, 0.3, 0.5));
+  Expected e = MakeCloud(foot, X_WS, 0.12, rng);
+  // Points exactly on the footprint's edges and corners.
+  for (const double x : {-0.1, 0.1}) {
+    for (const double y : {-0.05, 0.0, 0.05}) {
+      e.cloud_W.push_back(X_WS.ToWorld(Eigen::Vector3d(x, y, 0.003)).cast<float>());
+    }
+  }
+  const PositiveResidual a = ComputePositiveResidual(foot, X_WS, e.cloud_W, 0.002);
+  const PositiveResidual b = ComputePositiveResidual(generic, X_WS, e.cloud_W, 0.002);
+  EXPECT_GT(a.points_above, 100u);
+  EXPECT_EQ(a.points_in_footprint, b.points_in_footprint);
+  EXPECT_EQ(a.points_above, b.points_above);
+  EXPECT_EQ(a.rms_m, b.rms_m);
+  EXPECT_EQ(a.max_height_m, b.max_height_m);
 }
 
 TEST(PositiveResidual, BadThresholdThrows) {

@@ -1,6 +1,7 @@
 // A flat rectangular sole (paper Sec. III-A): a planar patch with a rectangular boundary.
 #pragma once
 
+#include <cmath>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -37,8 +38,11 @@ class RectangularFoot final : public Foot {
                                         const Eigen::Vector2d& offset_L) const override;
   ContactSet Localize(const Patch& patch, double yaw_rad, const Eigen::Vector2d& offset_L,
                       double tolerance_m) const override;
-  bool InFootprint(const Eigen::Vector2d& p_S) const override;
-  double SoleHeight(const Eigen::Vector2d& p_S) const override;
+  // Inline: the positive residual calls them per cloud point (positive_residual.cpp).
+  bool InFootprint(const Eigen::Vector2d& p_S) const override {
+    return std::abs(p_S.x()) <= 0.5 * length_m_ && std::abs(p_S.y()) <= 0.5 * width_m_;
+  }
+  double SoleHeight(const Eigen::Vector2d& /*p_S*/) const override { return 0.0; }
   double FootprintRadius() const override;
   std::vector<Eigen::Vector2d> FootprintOutline(int samples = 64) const override;
   bool IsStable(const SupportPolygon& support) const override;
