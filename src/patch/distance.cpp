@@ -369,15 +369,17 @@ std::array<double, N> SolveCurved(const Curved<N>& c) {
 // eps D: with the second step's leading error term |lambda_2 - lambda*| <= E (as in
 // StepConverged, while the step is small against the poles) and |x - x*| <= max_i a_i |k_i| /
 // s_i^2 E. Near the surface (fitting residuals: millimetres, against curvature radii of
-// decimetres) every query is certified, where SolveCurved takes two or three steps and ends
-// with divisions and a square root. Both iterates must lie inside the bracket (the side of 0
-// opposite to g(0), within |g(0)|, and 1/100 <= 1 + lambda k_i <= 100: no pole between, away
-// from the poles where SolveCurved refines, no overflow); the caller runs SolveCurved for a
-// query that is not certified. x(lambda_2) reuses 1 / s_i at lambda_1: with
-// e_i = delta_2 k_i / s_i(lambda_1), 1 / s_i(lambda_2) = (1 / s_i(lambda_1)) / (1 - e_i)
-// = (1 / s_i(lambda_1)) (1 + e_i + e_i^2 + e_i^3) up to e_i^4 <= 6.25e-18 (|e_i| <= 5e-5 is
-// part of `ok`). patch/distance_test.cpp checks that RmsDistance agrees with the per-point
-// distances to rounding.
+// decimetres) nearly every query is certified (measured on distance_benchmark's 500 points with
+// 5 mm of noise: 92% for k = (4, 9) 1/m, 99.4% for k = (-5, -5)), where SolveCurved takes two
+// or three steps and ends with divisions and a square root. Both iterates must lie inside the
+// bracket (the side of 0 opposite to g(0), within |g(0)|, and 1/100 <= 1 + lambda k_i <= 100: no
+// pole between, away from the poles where SolveCurved refines, no overflow); the caller runs
+// SolveCurved for a query that is not certified. x(lambda_2) reuses 1 / s_i at lambda_1:
+//   with e_i = delta_2 k_i / s_i(lambda_1),
+//   1 / s_i(lambda_2) = (1 / s_i(lambda_1)) / (1 - e_i)
+//                     = (1 / s_i(lambda_1)) (1 + e_i + e_i^2 + e_i^3)
+// up to e_i^4 <= 6.25e-18 (|e_i| <= 5e-5 is part of `ok`). patch/distance_test.cpp checks that
+// RmsDistance agrees with the per-point distances to rounding.
 constexpr int kBlock = 8;
 
 // SolveBlock is written with internal::Lanes (common/lanes.h): GCC 12 does not vectorise its
