@@ -20,7 +20,7 @@ constexpr double kInlierPixels = 0.5;
 // uniform stride through the image. Only eps, z_min and the exceptions, which the bound relies on,
 // are measured on every point (Measure), so the sample changes how tight the window is, never what
 // it finds.
-constexpr std::size_t kModelFitPoints = 8192;
+constexpr std::size_t kModelFitPoints = 2048;
 // The fewest valid points a camera model is estimated from.
 constexpr std::size_t kMinValidPoints = 100;
 
