@@ -4,7 +4,8 @@
 // $FOOTHOLD_REAL_DATA, default ../shared/data/real), at 100 and 300 spread seeds, for a
 // 0.20 x 0.10 m sole. The counters are the mean milliseconds of each stage and the footholds
 // found (processor time, std::clock: on a loaded machine the wall clock also counts waiting);
-// BM_PipelineMaxPoints varies FitOptions::max_points at 300 seeds on the scene.
+// BM_PeerKdTreeBuild is the peer (a nanoflann k-d tree of the same frame); BM_PipelineMaxPoints
+// varies FitOptions::max_points at 300 seeds on the scene.
 //
 //   ./build/benchmarks/pipeline_benchmark [--benchmark_filter=...]
 //
@@ -17,6 +18,7 @@
 #include <benchmark/benchmark.h>
 
 #include "foothold/contact/foot_factory.h"
+#include "foothold/fitting/neighborhood.h"
 #include "foothold/io/cloud_io.h"
 #include "foothold/pipeline/pipeline.h"
 #include "foothold/scene/simulate_scan.h"
@@ -91,6 +93,22 @@ BENCHMARK(BM_Pipeline)
     ->Args({1, 100})
     ->Args({1, 300})
     ->Unit(benchmark::kMillisecond);
+
+// The peer: one nanoflann k-d tree built over the same frame (NeighborhoodSearch::kKdTree, what
+// an unorganized pipeline would start with). This VM's speed drifts by ~30% with its host's
+// load; the pipeline's time as a multiple of this build, from the same run, does not.
+void BM_PeerKdTreeBuild(benchmark::State& state) {
+  const PointCloud& cloud = state.range(0) == 1 ? RealCloud() : SceneCloud();
+  if (cloud.points.empty()) {
+    state.SkipWithError("real data missing: set FOOTHOLD_REAL_DATA");
+    return;
+  }
+  for (auto _ : state) {
+    const NeighborhoodIndex index(cloud, NeighborhoodSearch::kKdTree);
+    benchmark::DoNotOptimize(index.valid_count());
+  }
+}
+BENCHMARK(BM_PeerKdTreeBuild)->ArgName("real")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_PipelineMaxPoints(benchmark::State& state) {
   PipelineOptions options;
