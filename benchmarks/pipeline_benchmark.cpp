@@ -4,15 +4,18 @@
 // $FOOTHOLD_REAL_DATA, default ../shared/data/real), at 100 and 300 spread seeds, for a
 // 0.20 x 0.10 m sole. The counters are the mean milliseconds of each stage and the footholds
 // found (processor time, std::clock: on a loaded machine the wall clock also counts waiting);
-// BM_PeerKdTreeBuild is the peer (a nanoflann k-d tree of the same frame); BM_PipelineMaxPoints
-// varies FitOptions::max_points at 300 seeds on the scene.
+// peer_ms is the peer, a nanoflann k-d tree of the same frame built after each one, and per_peer
+// the frame's time in peer builds; BM_PipelineMaxPoints varies FitOptions::max_points at 300 seeds
+// on the scene.
 //
 //   ./build/benchmarks/pipeline_benchmark [--benchmark_filter=...]
 //
 // Results: benchmarks/README.md.
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <benchmark/benchmark.h>
@@ -47,13 +50,35 @@ const PointCloud& RealCloud() {
   return cloud;
 }
 
+// Processor seconds of `f()`.
+template <typename F>
+double CpuSeconds(F&& f) {
+  const std::clock_t start = std::clock();
+  f();
+  return static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+}
+
+// Each iteration runs one frame and then the peer: a nanoflann k-d tree built over the same
+// cloud (NeighborhoodSearch::kKdTree, what an unorganized pipeline starts with). This VM's speed
+// drifts by ~30% with its host's load, within a run too; the frame's cost in peer builds
+// (`per_peer`), taken side by side in every iteration, does not.
 void RunFrames(benchmark::State& state, const PointCloud& cloud, const PipelineOptions& options) {
   const std::unique_ptr<Foot> foot = ParseFoot("rect:0.20x0.10");
   PipelineTimings sum;  // processor seconds (one thread: the stage's own cost)
+  double frame_s = 0.0;
+  double peer_s = 0.0;
   std::size_t footholds = 0;
   for (auto _ : state) {
-    const PipelineResult result = RunPipeline(cloud, *foot, options);
+    std::optional<PipelineResult> frame;
+    frame_s += CpuSeconds([&] { frame.emplace(RunPipeline(cloud, *foot, options)); });
+    const PipelineResult& result = *frame;
     benchmark::DoNotOptimize(result.map.patches().data());
+    state.PauseTiming();
+    peer_s += CpuSeconds([&] {
+      const NeighborhoodIndex peer(cloud, NeighborhoodSearch::kKdTree);
+      benchmark::DoNotOptimize(peer.valid_count());
+    });
+    state.ResumeTiming();
     sum.index_s += result.cpu_timings.index_s;
     sum.seeds_s += result.cpu_timings.seeds_s;
     sum.fit_s += result.cpu_timings.fit_s;
@@ -68,6 +93,8 @@ void RunFrames(benchmark::State& state, const PointCloud& cloud, const PipelineO
   state.counters["contact_ms"] = 1e3 * sum.contact_s / n;
   state.counters["map_ms"] = 1e3 * sum.map_s / n;
   state.counters["footholds"] = static_cast<double>(footholds);
+  state.counters["peer_ms"] = 1e3 * peer_s / n;
+  state.counters["per_peer"] = frame_s / peer_s;
   state.counters["fps"] = benchmark::Counter(n, benchmark::Counter::kIsRate);
 }
 
@@ -93,22 +120,6 @@ BENCHMARK(BM_Pipeline)
     ->Args({1, 100})
     ->Args({1, 300})
     ->Unit(benchmark::kMillisecond);
-
-// The peer: one nanoflann k-d tree built over the same frame (NeighborhoodSearch::kKdTree, what
-// an unorganized pipeline would start with). This VM's speed drifts by ~30% with its host's
-// load; the pipeline's time as a multiple of this build, from the same run, does not.
-void BM_PeerKdTreeBuild(benchmark::State& state) {
-  const PointCloud& cloud = state.range(0) == 1 ? RealCloud() : SceneCloud();
-  if (cloud.points.empty()) {
-    state.SkipWithError("real data missing: set FOOTHOLD_REAL_DATA");
-    return;
-  }
-  for (auto _ : state) {
-    const NeighborhoodIndex index(cloud, NeighborhoodSearch::kKdTree);
-    benchmark::DoNotOptimize(index.valid_count());
-  }
-}
-BENCHMARK(BM_PeerKdTreeBuild)->ArgName("real")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_PipelineMaxPoints(benchmark::State& state) {
   PipelineOptions options;
