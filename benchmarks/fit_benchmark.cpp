@@ -6,19 +6,7 @@
 //   ./build/benchmarks/fit_benchmark --benchmark_repetitions=5 --benchmark_min_time=0.05
 //       --benchmark_report_aggregates_only=true [--benchmark_filter=...]   (one command line)
 //
-// Measured (Release, CPU time, medians of 5, one core of a shared, loaded 2.1 GHz 2-core AMD EPYC
-// VM; microseconds; benchmarks/README.md has the machine, the peers' rows and the ratios):
-//                                      50 pts   500 pts   5000 pts
-//   FitSurface paraboloid               11.6      21.9      137
-//   FitSurface auto (+sphere, cylinder) 22.0      39.1      209
-//   FitSurface plane                     6.5      17.9      143
-//   FitPatch paraboloid                 17.9      61.5      546   (exact residual + coverage)
-//   FitPatch auto                       27.7      81.3      592
-//   paraboloid solve, foothold moments   5.4       9.6       47
-//   paraboloid solve, foothold per point 8.2      51.8      398
-//   paraboloid solve, Ceres dense normal 17.8      79.3      532   (DENSE_QR: 21.5, 107, 2694)
-//   PCL MLS order 2, one surface         3.4      26.8     1011
-// The same problem, start, tolerances and final cost; Ceres / foothold (moments) = 3.3, 8.3, 11.
+// Results, the machine and the ratios against the peers: benchmarks/README.md.
 #include <cmath>
 #include <random>
 #include <span>
