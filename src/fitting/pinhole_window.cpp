@@ -18,8 +18,8 @@ constexpr double kMaxExceptionFraction = 0.05;
 constexpr double kInlierPixels = 0.5;
 // The model's parameters (Q, A, b) come from the valid points among about this many pixels, a
 // uniform stride through the image. Only eps, z_min and the exceptions, which the bound relies on,
-// are measured on every point (Measure), so the sample changes how tight the window is, never what
-// it finds.
+// are measured on every point (Build's measuring pass), so the sample changes how tight the window
+// is, never what it finds.
 constexpr std::size_t kModelFitPoints = 2048;
 // The fewest valid points a camera model is estimated from.
 constexpr std::size_t kMinValidPoints = 100;
@@ -34,7 +34,7 @@ struct Candidate {
   std::size_t exceptions = 0;  // sample points off the model
 };
 
-// The normalized coordinates m(q) of (M1) and the pixel offset g = h - h0 of image index i.
+// The pixel offset g = h - h0 of image index i, h = (column, row).
 Eigen::Vector2d Pixel(std::size_t i, int width, const Eigen::Vector2d& h0) {
   return {static_cast<double>(i % static_cast<std::size_t>(width)) - h0.x(),
           static_cast<double>(i / static_cast<std::size_t>(width)) - h0.y()};
