@@ -4,6 +4,7 @@
 // and comparisons give all-ones (true) or zero lanes, which `?:` selects with. Private.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 
@@ -14,6 +15,8 @@ using Lanes = double __attribute__((vector_size(sizeof(double) * kLanes)));
 using Mask = std::int64_t __attribute__((vector_size(sizeof(double) * kLanes)));
 
 inline Lanes Abs(Lanes v) { return v < 0.0 ? -v : v; }
+/// The scalar twin, for code written once for a double and for Lanes.
+inline double Abs(double v) { return std::abs(v); }
 /// a > b ? a : b per lane.
 inline Lanes Max(Lanes a, Lanes b) { return a > b ? a : b; }
 /// a < b ? a : b per lane.

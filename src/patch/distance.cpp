@@ -126,16 +126,35 @@ inline GValues EvaluateGAtZero(const Curved<N>& c) {
 // One root-finding step from the values v at lambda: lambda - delta is the next iterate. With
 // r = g g'' / (2 g'^2), Halley's step is the Newton step g / g' divided by 1 - r; it is taken
 // while |r| <= 1/2 (then it is 2/3 to 2 Newton steps), else the Newton step.
+// Written once for a double (M = bool) and for internal::Lanes (M = internal::Mask, per lane,
+// without a branch: SolveBlock).
+template <typename T, typename M>
+inline T HalleyOrNewton(T g, T dg, T d2g, M* halley) {
+  // |r| <= 1/2 and the step 2 g g' / (2 g'^2 - g g''), written without dividing by g'.
+  const T dg2 = dg * dg;
+  const auto finite = dg2 <= std::numeric_limits<double>::max();
+  const auto small = internal::Abs(g * d2g) <= dg2;
+  *halley = finite & small;
+  return (*halley ? 2.0 * g * dg : g) / (*halley ? 2.0 * dg2 - g * d2g : dg);
+}
+
 struct RootStep {
   double delta;
   bool halley;
 };
 
 inline RootStep StepFrom(const GValues& v) {
-  // |r| <= 1/2 and the step 2 g g' / (2 g'^2 - g g''), written without dividing by g'.
-  const double dg2 = v.dg * v.dg;
-  const bool halley = dg2 <= std::numeric_limits<double>::max() && std::abs(v.g * v.d2g) <= dg2;
-  return {halley ? 2.0 * v.g * v.dg / (2.0 * dg2 - v.g * v.d2g) : v.g / v.dg, halley};
+  RootStep step;
+  step.delta = HalleyOrNewton(v.g, v.dg, v.d2g, &step.halley);
+  return step;
+}
+
+// The leading error term of a step of length d (StepConverged below), times g'^2.
+template <typename T, typename M>
+inline T StepError(T dg, T d2g, T d3g, T d, M halley) {
+  using internal::Abs;
+  return halley ? (Abs(d3g) * dg / 6.0 + 0.25 * d2g * d2g) * d * d * d
+                : 0.5 * Abs(d2g) * dg * d * d;
 }
 
 // Whether `next` = lambda - step.delta is the root to rounding. While the step is small against
@@ -146,10 +165,7 @@ inline RootStep StepFrom(const GValues& v) {
 inline bool StepConverged(const GValues& v, const RootStep& step, double next) {
   const double d = std::abs(step.delta);
   if (!(d <= 1e-3 * v.pole_distance)) return false;
-  const double error = step.halley
-                           ? (std::abs(v.d3g) * v.dg / 6.0 + 0.25 * v.d2g * v.d2g) * d * d * d
-                           : 0.5 * std::abs(v.d2g) * v.dg * d * d;
-  return error <= kEps * std::abs(next) * (v.dg * v.dg);
+  return StepError(v.dg, v.d2g, v.d3g, d, step.halley) <= kEps * std::abs(next) * (v.dg * v.dg);
 }
 
 template <int N>
@@ -428,15 +444,6 @@ inline LaneValues BlockValues(const std::array<double, N>& k, const Lanes (&a)[N
   return {qz + lambda - 0.5 * sum, 1.0 + dsum, -3.0 * d2sum, 12.0 * d3sum};
 }
 
-// StepFrom's step from v, per lane; `halley` is where it is Halley's.
-inline Lanes BlockStep(const LaneValues& v, Mask* halley) {
-  const Lanes dg2 = v.dg * v.dg;
-  *halley = (dg2 <= std::numeric_limits<double>::max()) & (Abs(v.g * v.d2g) <= dg2);
-  const Lanes num_halley = 2.0 * v.g * v.dg;
-  const Lanes den_halley = 2.0 * dg2 - v.g * v.d2g;
-  return (*halley ? num_halley : v.g) / (*halley ? den_halley : v.dg);
-}
-
 template <int N>
 inline void SolveBlock(SquaredDistanceBlock<N>* block) {
   const std::array<double, N> k = block->k;
@@ -456,7 +463,8 @@ inline void SolveBlock(SquaredDistanceBlock<N>* block) {
     for (int i = 0; i < N; ++i) inv_s[i] = Lanes{} + 1.0;
     // First step, from 0.
     Mask halley;
-    const Lanes lambda1 = -BlockStep(BlockValues<N>(k, a, qz, Lanes{}, inv_s), &halley);
+    const LaneValues v0 = BlockValues<N>(k, a, qz, Lanes{}, inv_s);
+    const Lanes lambda1 = -HalleyOrNewton(v0.g, v0.dg, v0.d2g, &halley);
     Mask ok = (lambda1 * g0 < 0.0) & (Abs(lambda1) <= h);
     for (int i = 0; i < N; ++i) {
       const Lanes s = 1.0 + lambda1 * k[i];
@@ -465,13 +473,11 @@ inline void SolveBlock(SquaredDistanceBlock<N>* block) {
     }
     // Second step, from lambda_1, and its error in D.
     const LaneValues v = BlockValues<N>(k, a, qz, lambda1, inv_s);
-    const Lanes delta = BlockStep(v, &halley);
+    const Lanes delta = HalleyOrNewton(v.g, v.dg, v.d2g, &halley);
     const Lanes lambda2 = lambda1 - delta;
     ok &= (lambda2 * g0 < 0.0) & (Abs(lambda2) <= h);
     const Lanes d = Abs(delta);
-    const Lanes error_halley = (Abs(v.d3g) * v.dg / 6.0 + 0.25 * v.d2g * v.d2g) * d * d * d;
-    const Lanes error_newton = 0.5 * Abs(v.d2g) * v.dg * d * d;
-    const Lanes error = halley ? error_halley : error_newton;
+    const Lanes error = StepError(v.dg, v.d2g, v.d3g, d, halley);
     Lanes slope = {};
     Lanes kx2 = {};
     Lanes squared = {};

@@ -149,8 +149,9 @@ TEST(PipelineReal, CarpetedStairGivesCurvedPatchesAndPartialContacts) {
 }
 
 // A stereo cloud of a table top with a mug, 1 m from the camera, with holes where the stereo
-// matching found no texture (and behind the mug): the coverage test rejects most neighborhoods
-// (measured: 201 of 300 seeds, each over a real hole), and what is left on the table are level,
+// matching found no texture (and behind the mug): validation rejects 201 of 300 seeds (measured:
+// 149 by coverage, 43 by residual, 9 by curvature extent; the one rejected neighborhood examined
+// by hand has a hole of ~10 empty coverage cells), and what is left on the table are level,
 // nearly flat patches (noise-level curvature makes most cylindric) with ~1 mm residuals and
 // stable contacts. Measured at 300 seeds: 4 footholds in the map, residuals 0.8-5.1 mm, positive
 // residuals 0.6-0.7 mm.
