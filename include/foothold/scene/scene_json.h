@@ -25,6 +25,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
@@ -44,5 +45,25 @@ nlohmann::json ToJson(const DepthCamera& camera);
 /// The whole ground truth of a scan (see the file comment).
 nlohmann::json ScanTruthToJson(const Terrain& terrain, const DepthCamera& camera,
                                std::uint64_t seed, const SimulatedScan& scan);
+
+/// What a scan truth file needs to render its scan again: the terrain, the camera and the seed
+/// (SimulateScan(terrain, camera, seed) gives the scan, pixel for pixel).
+struct ScanTruth {
+  Terrain terrain;
+  DepthCamera camera;
+  std::uint64_t seed = 0;
+};
+
+/// The primitive of ToJson(Primitive) (id and label ignored).
+/// @throws std::invalid_argument naming the field (under `path`) that is missing or breaks its
+///     rule, or the primitive's own rule (primitives.h).
+Primitive PrimitiveFromJson(const nlohmann::json& json, std::string_view path = "primitive");
+/// The terrain of ToJson(Terrain). @throws std::invalid_argument as PrimitiveFromJson.
+Terrain TerrainFromJson(const nlohmann::json& json, std::string_view path = "primitives");
+/// The camera of ToJson(DepthCamera). @throws std::invalid_argument naming the field.
+DepthCamera DepthCameraFromJson(const nlohmann::json& json, std::string_view path = "camera");
+/// The terrain, camera and seed of ScanTruthToJson's object (the per-pixel arrays are not read:
+/// SimulateScan renders them again). @throws std::invalid_argument naming the field.
+ScanTruth ScanTruthFromJson(const nlohmann::json& json);
 
 }  // namespace foothold

@@ -1,0 +1,164 @@
+// foothold evaluate MAP.json --truth TRUTH.json [--json OUT.json] [--max-slope DEG]
+// The stable footholds of a map of the simulated scene judged against its truth
+// (scene/truth_evaluation.h): whether each is truly safe, the precision, and the coverage of the
+// seen up-facing ground; a short table on stdout, all of it as JSON with --json.
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cloud_input.h"
+#include "commands.h"
+#include "foothold/common/error.h"
+#include "foothold/contact/foot_factory.h"
+#include "foothold/contact/rectangular_foot.h"
+#include "foothold/pipeline/map_file.h"
+#include "foothold/scene/scene_json.h"
+#include "foothold/scene/truth_evaluation.h"
+
+namespace foothold::cli {
+namespace {
+
+struct EvaluateArgs {
+  std::string map;
+  std::string truth;
+  std::string json;
+  double max_slope = 35.0;
+  double coverage_distance = 0.10;
+};
+
+nlohmann::json ReadJsonFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ParseError(path + ": cannot be opened");
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    return nlohmann::json::parse(text.str());
+  } catch (const nlohmann::json::exception& e) {
+    throw ParseError(path + ": " + e.what());
+  }
+}
+
+Eigen::Vector3d Vector3At(const nlohmann::json& object, const char* key, const std::string& at) {
+  const auto it = object.is_object() ? object.find(key) : object.end();
+  if (it == object.end() || !it->is_array() || it->size() != 3 || !(*it)[0].is_number() ||
+      !(*it)[1].is_number() || !(*it)[2].is_number()) {
+    throw std::invalid_argument(at + "." + key + ": must be an array of 3 numbers");
+  }
+  return {(*it)[0].get<double>(), (*it)[1].get<double>(), (*it)[2].get<double>()};
+}
+
+// The sole claims of a map file: each foothold's contact pose and stable flag.
+std::vector<SoleClaim> Claims(const MapFile& file, const std::string& path) {
+  const std::unique_ptr<Foot> foot = ParseFoot(file.foot);
+  const auto* rect = dynamic_cast<const RectangularFoot*>(foot.get());
+  if (rect == nullptr) {
+    throw std::invalid_argument(path + ": foot = " + file.foot +
+                                ": evaluate judges rectangular soles only (rect:LxW)");
+  }
+  std::vector<SoleClaim> claims;
+  for (std::size_t i = 0; i < file.map.patches().size(); ++i) {
+    const nlohmann::json& extra = file.map.patches()[i].record.extra;
+    const std::string at = path + ": patches[" + std::to_string(i) + "].contact";
+    const auto contact = extra.find("contact");
+    if (contact == extra.end() || !contact->is_object() || !contact->contains("pose") ||
+        !contact->contains("stable") || !(*contact)["stable"].is_boolean()) {
+      throw std::invalid_argument(at + ": must be a contact object with pose and stable");
+    }
+    const nlohmann::json& pose = (*contact)["pose"];
+    const Pose X_WS(Vector3At(pose, "r", at + ".pose"), Vector3At(pose, "t", at + ".pose"));
+    claims.push_back({X_WS, Eigen::Vector2d(rect->length_m() / 2, rect->width_m() / 2),
+                      (*contact)["stable"].get<bool>()});
+  }
+  return claims;
+}
+
+void RunEvaluate(const EvaluateArgs& args) {
+  const MapFile file = ReadMapFile(args.map);
+  const std::vector<SoleClaim> claims = Claims(file, args.map);
+  ScanTruth truth;
+  try {
+    truth = ScanTruthFromJson(ReadJsonFile(args.truth));
+  } catch (const std::invalid_argument& e) {
+    throw ParseError(args.truth + ": " + e.what());
+  }
+  TruthEvaluationOptions options;
+  options.max_slope_deg = args.max_slope;
+  options.coverage_distance_m = args.coverage_distance;
+  const SimulatedScan scan = SimulateScan(truth.terrain, truth.camera, truth.seed);
+  const TruthEvaluation e = EvaluateFootholds(truth.terrain, truth.camera, scan, claims, options);
+
+  nlohmann::json out = {{"map", args.map},
+                        {"truth", args.truth},
+                        {"footholds", claims.size()},
+                        {"stable", e.stable},
+                        {"stable_safe", e.stable_safe},
+                        {"precision", e.precision},
+                        {"seen_ground_m2", e.seen_ground_m2},
+                        {"covered_ground_m2", e.covered_ground_m2},
+                        {"coverage", e.coverage},
+                        {"seen_ground_pixels", e.seen_ground_pixels},
+                        {"covered_ground_pixels", e.covered_ground_pixels},
+                        {"options",
+                         {{"max_penetration", options.max_penetration_m},
+                          {"support_tolerance", options.support_tolerance_m},
+                          {"max_slope_deg", options.max_slope_deg},
+                          {"coverage_distance", options.coverage_distance_m}}},
+                        {"patches", nlohmann::json::array()}};
+  std::size_t verdicts[4] = {0, 0, 0, 0};
+  for (std::size_t i = 0; i < e.footholds.size(); ++i) {
+    const FootholdTruth& t = e.footholds[i];
+    if (claims[i].stable) ++verdicts[static_cast<int>(t.verdict)];
+    out["patches"].push_back({{"index", i},
+                              {"stable", claims[i].stable},
+                              {"verdict", ToString(t.verdict)},
+                              {"max_penetration", t.max_penetration_m},
+                              {"support_share", t.support_share},
+                              {"centre_supported", t.centre_supported},
+                              {"true_slope", t.true_slope_rad}});
+  }
+  if (!args.json.empty()) WriteTextFile(args.json, out.dump(2) + "\n");
+  std::printf(
+      "evaluate: %zu footholds, %zu stable: %zu safe, %zu penetrate, %zu unsupported, "
+      "%zu too steep\n",
+      claims.size(), e.stable, verdicts[0], verdicts[1], verdicts[2], verdicts[3]);
+  std::printf("  precision (truly safe / stable)   %.3f\n", e.precision);
+  std::printf(
+      "  coverage of the seen ground       %.3f (%.2f of %.2f m^2 within %.2f m of a safe "
+      "stable sole; %.3f of its pixels)\n",
+      e.coverage, e.covered_ground_m2, e.seen_ground_m2, options.coverage_distance_m,
+      e.seen_ground_pixels == 0
+          ? 0.0
+          : static_cast<double>(e.covered_ground_pixels) / e.seen_ground_pixels);
+}
+
+}  // namespace
+
+void RegisterEvaluate(CLI::App& app) {
+  auto args = std::make_shared<EvaluateArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "evaluate",
+      "Judge a map of the simulated scene against its truth (foothold scene --truth): whether "
+      "each stable foothold is truly safe (no terrain poking into the sole, its centre over "
+      "true support, a true slope within the limit), the precision, and the share of the seen "
+      "up-facing ground within --coverage-distance of a truly safe stable foothold");
+  cmd->add_option("map", args->map, "The map file (foothold run --out)")->required();
+  cmd->add_option("--truth", args->truth, "The scene's truth (foothold scene --truth)")->required();
+  cmd->add_option("--json", args->json, "Write the whole evaluation as JSON to this file");
+  cmd->add_option("--max-slope", args->max_slope,
+                  "Steepest true ground a foot may stand on, and that counts as ground (deg)")
+      ->check(CLI::Range(0.001, 90.0))
+      ->capture_default_str();
+  cmd->add_option("--coverage-distance", args->coverage_distance,
+                  "Seen ground this close to a safe stable sole is covered (m)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->callback([args] { RunEvaluate(*args); });
+}
+
+}  // namespace foothold::cli

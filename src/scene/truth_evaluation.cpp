@@ -1,0 +1,188 @@
+#include "foothold/scene/truth_evaluation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "foothold/common/error.h"
+
+namespace foothold {
+namespace {
+
+// The top surface of the terrain under (x, y): the first hit of a vertical ray from high above.
+// A terrain of finite solids may have nothing there.
+std::optional<RayHit> TopSurface(const Terrain& terrain, double x, double y) {
+  constexpr double kAbove_m = 1e3;
+  Ray down;
+  down.origin_W = Eigen::Vector3d(x, y, kAbove_m);
+  down.direction_W = -Eigen::Vector3d::UnitZ();
+  const std::optional<TerrainHit> hit = terrain.Intersect(down);
+  if (!hit.has_value()) return std::nullopt;
+  return hit->hit;
+}
+
+// Whether the origin lies in the convex hull of `points`: it does unless every point lies
+// strictly on one side of some line through the origin, i.e. unless consecutive directions
+// (sorted by angle) leave a gap larger than pi. A point at the origin itself contains it.
+bool HullContainsOrigin(std::vector<Eigen::Vector2d> points) {
+  std::vector<double> angles;
+  angles.reserve(points.size());
+  for (const Eigen::Vector2d& p : points) {
+    if (p.squaredNorm() == 0.0) return true;
+    angles.push_back(std::atan2(p.y(), p.x()));
+  }
+  if (angles.size() < 2) return false;
+  std::sort(angles.begin(), angles.end());
+  double largest_gap = angles.front() + 2.0 * M_PI - angles.back();
+  for (std::size_t i = 1; i < angles.size(); ++i) {
+    largest_gap = std::max(largest_gap, angles[i] - angles[i - 1]);
+  }
+  return largest_gap <= M_PI;
+}
+
+FootholdTruth Judge(const Terrain& terrain, const SoleClaim& claim,
+                    const TruthEvaluationOptions& options) {
+  const Eigen::Vector2d& half = claim.half_extents_m;
+  const int nx =
+      std::max(1, static_cast<int>(std::ceil(2.0 * half.x() / options.sample_spacing_m)));
+  const int ny =
+      std::max(1, static_cast<int>(std::ceil(2.0 * half.y() / options.sample_spacing_m)));
+  FootholdTruth truth;
+  truth.max_penetration_m = -std::numeric_limits<double>::infinity();
+  std::vector<Eigen::Vector2d> supported_S;
+  Eigen::Vector3d normal_sum_W = Eigen::Vector3d::Zero();
+  int samples = 0;
+  for (int i = 0; i <= nx; ++i) {
+    for (int j = 0; j <= ny; ++j) {
+      const Eigen::Vector2d q_S(-half.x() + 2.0 * half.x() * i / nx,
+                                -half.y() + 2.0 * half.y() * j / ny);
+      const Eigen::Vector3d p_W = claim.X_WS.ToWorld(Eigen::Vector3d(q_S.x(), q_S.y(), 0.0));
+      ++samples;
+      const std::optional<RayHit> top = TopSurface(terrain, p_W.x(), p_W.y());
+      if (!top.has_value()) continue;  // nothing under this sample: no support, no penetration
+      const double gap_m = p_W.z() - top->point_W.z();
+      truth.max_penetration_m = std::max(truth.max_penetration_m, -gap_m);
+      if (std::abs(gap_m) <= options.support_tolerance_m) {
+        supported_S.push_back(q_S);
+        normal_sum_W += top->normal_W;
+      }
+    }
+  }
+  truth.support_share = static_cast<double>(supported_S.size()) / samples;
+  truth.centre_supported = HullContainsOrigin(supported_S);
+  if (!supported_S.empty() && normal_sum_W.norm() > 0.0) {
+    truth.true_slope_rad = std::acos(std::clamp(normal_sum_W.normalized().z(), -1.0, 1.0));
+  }
+  if (truth.max_penetration_m > options.max_penetration_m) {
+    truth.verdict = FootholdVerdict::kPenetrates;
+  } else if (!truth.centre_supported) {
+    truth.verdict = FootholdVerdict::kUnsupported;
+  } else if (!(truth.true_slope_rad <= options.max_slope_deg * M_PI / 180.0)) {
+    truth.verdict = FootholdVerdict::kTooSteep;
+  } else {
+    truth.verdict = FootholdVerdict::kSafe;
+  }
+  return truth;
+}
+
+// A sole rectangle for distance queries: its frame, half extents and a bounding radius.
+struct Rectangle {
+  Eigen::Matrix3d R_SW;
+  Eigen::Vector3d t_W;
+  Eigen::Vector2d half;
+  double reach2;  // (circumradius + coverage distance)^2
+};
+
+}  // namespace
+
+void TruthEvaluationOptions::Validate() const {
+  const std::string p = "TruthEvaluationOptions.";
+  RequireValue(max_penetration_m >= 0.0, p + "max_penetration_m", max_penetration_m,
+               "must be >= 0");
+  RequireValue(support_tolerance_m > 0.0, p + "support_tolerance_m", support_tolerance_m,
+               "must be > 0");
+  RequireValue(max_slope_deg > 0.0 && max_slope_deg <= 90.0, p + "max_slope_deg", max_slope_deg,
+               "must be in (0, 90]");
+  RequireValue(coverage_distance_m >= 0.0, p + "coverage_distance_m", coverage_distance_m,
+               "must be >= 0");
+  RequireValue(sample_spacing_m > 0.0, p + "sample_spacing_m", sample_spacing_m, "must be > 0");
+}
+
+std::string_view ToString(FootholdVerdict verdict) {
+  switch (verdict) {
+    case FootholdVerdict::kSafe:
+      return "safe";
+    case FootholdVerdict::kPenetrates:
+      return "penetrates";
+    case FootholdVerdict::kUnsupported:
+      return "unsupported";
+    case FootholdVerdict::kTooSteep:
+      return "too_steep";
+  }
+  return "unknown";
+}
+
+TruthEvaluation EvaluateFootholds(const Terrain& terrain, const DepthCamera& camera,
+                                  const SimulatedScan& scan, const std::vector<SoleClaim>& claims,
+                                  const TruthEvaluationOptions& options) {
+  options.Validate();
+  const std::size_t pixels =
+      static_cast<std::size_t>(camera.intrinsics.width) * camera.intrinsics.height;
+  RequireValue(scan.status.size() == pixels && scan.true_point_W.size() == pixels &&
+                   scan.normal_W.size() == pixels,
+               "scan.status.size", scan.status.size(),
+               "must equal the camera's width x height (" + std::to_string(pixels) + ")");
+  TruthEvaluation out;
+  std::vector<Rectangle> safe;
+  for (std::size_t c = 0; c < claims.size(); ++c) {
+    const SoleClaim& claim = claims[c];
+    RequireValue(claim.half_extents_m.x() > 0.0 && claim.half_extents_m.y() > 0.0,
+                 "claims[" + std::to_string(c) + "].half_extents_m.minCoeff",
+                 claim.half_extents_m.minCoeff(), "must be > 0 (m)");
+    out.footholds.push_back(Judge(terrain, claim, options));
+    if (!claim.stable) continue;
+    ++out.stable;
+    if (out.footholds.back().verdict != FootholdVerdict::kSafe) continue;
+    ++out.stable_safe;
+    const double reach = claim.half_extents_m.norm() + options.coverage_distance_m;
+    safe.push_back(
+        {claim.X_WS.R().transpose(), claim.X_WS.t(), claim.half_extents_m, reach * reach});
+  }
+  if (out.stable > 0) out.precision = static_cast<double>(out.stable_safe) / out.stable;
+
+  const double cos_max_slope = std::cos(options.max_slope_deg * M_PI / 180.0);
+  const Eigen::Vector3d c_W = camera.X_WC.t();
+  const Eigen::Vector3d axis_W = camera.X_WC.R().col(2);
+  const double pixel_solid_angle = 1.0 / (camera.intrinsics.fx * camera.intrinsics.fy);
+  const double d2_max = options.coverage_distance_m * options.coverage_distance_m;
+  for (std::size_t i = 0; i < pixels; ++i) {
+    if (scan.status[i] != ReturnStatus::kValid) continue;
+    const Eigen::Vector3d n_W = scan.normal_W[i].cast<double>();
+    if (n_W.z() < cos_max_slope) continue;
+    const Eigen::Vector3d p_W = scan.true_point_W[i].cast<double>();
+    const Eigen::Vector3d ray_W = p_W - c_W;
+    const double range = ray_W.norm();
+    const double cos_axis = ray_W.dot(axis_W) / range;
+    const double depth = range * cos_axis;
+    const double cos_incidence = std::max(std::abs(ray_W.dot(n_W)) / range, 1e-3);
+    const double area = depth * depth * cos_axis * pixel_solid_angle / cos_incidence;
+    out.seen_ground_m2 += area;
+    ++out.seen_ground_pixels;
+    for (const Rectangle& r : safe) {
+      const Eigen::Vector3d d_W = p_W - r.t_W;
+      if (d_W.squaredNorm() > r.reach2) continue;
+      const Eigen::Vector3d q_S = r.R_SW * d_W;
+      const double dx = std::max(std::abs(q_S.x()) - r.half.x(), 0.0);
+      const double dy = std::max(std::abs(q_S.y()) - r.half.y(), 0.0);
+      if (dx * dx + dy * dy + q_S.z() * q_S.z() <= d2_max) {
+        out.covered_ground_m2 += area;
+        ++out.covered_ground_pixels;
+        break;
+      }
+    }
+  }
+  if (out.seen_ground_m2 > 0.0) out.coverage = out.covered_ground_m2 / out.seen_ground_m2;
+  return out;
+}
+
+}  // namespace foothold
