@@ -7,8 +7,9 @@ foot: rect:0.20x0.10          # rect:LxW (a flat sole, m) or sphere:R (m)
 # Seeds
 seed_points_m: []             # given seeds [[x, y, z], ...], snapped to the cloud; when
                               # empty, seed_count seeds are picked with seed_method
-seed_count: 100
-seed_method: spread           # spread (farthest-point sampling) or salient (ICRA 2014)
+seed_count: 300
+seed_method: ground           # ground (up-facing ground, even over its area), dense (every
+                              # ground cell), spread (even over the points) or salient
 spread_candidates: 5000       # spread: sampled among at most this many valid points
 salient_normal_radius_m: 0.11 # salient: the large normal neighborhood's radius
 random_seed: 0                # the random choices (deterministic for a fixed value)
@@ -48,7 +49,8 @@ fit:
     outside_threshold: 0.5
 
 # Gravity and slope
-up: [0, 0, 1]                 # gravity's opposite; a level camera-frame cloud: [0, -1, 0]
+up: auto                      # gravity's opposite [x, y, z], or auto (docs/pipeline.md: +z
+                              # for a registered cloud, else the dominant up-facing surfaces)
 max_slope_deg: 35             # steepest patch normal from up (ICRA 2014's cos 35 = 0.8195)
 
 # Contact
@@ -56,6 +58,17 @@ heading: null                 # preferred direction of the foot's x axis; null: 
 contact_tolerance_m: 1.0e-9
 residual_threshold_m: 0.00317 # positive residual risk threshold (the paper's 3.17 mm)
 residual_reach_m: 0.10        # the positive residual counts points this close to the sole plane
+
+# The sensor's noise sigma(rho) = noise_floor_m + noise_quadratic_per_m rho^2 at range rho
+noise_floor_m: auto           # auto: 0.002 for depth cameras (image-window clouds), else 0.01
+noise_quadratic_per_m: auto   # auto: 1.5e-3 for depth cameras, else 0
+residual_sigmas: 3            # residual test: rms <= max(fit.max_residual_m, this x sigma)
+risk_sigmas: 2                # risky: positive residual > max(residual_threshold_m, this x sigma)
+footprint_cell_m: 0.05        # footprint cells: an unseen one makes a foothold unstable
+min_support_share: 0.5        # stable: this share of the cells within support of the sole...
+support_sigmas: 3             # ...(max(1 cm, this x sigma)), the centre inside their hull,
+bump_sigmas: 4                # and fewer than max_bump_points points higher than max(1 cm,
+max_bump_points: 5            # this x sigma) above the sole
 
 # Score (docs/pipeline.md) and map
 score:

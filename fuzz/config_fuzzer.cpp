@@ -46,6 +46,8 @@ std::string OptionalVector(const std::optional<Eigen::Vector3d>& v) {
   return v ? Vector(*v) : "null";
 }
 
+std::string OptionalNumber(const std::optional<double>& v) { return v ? Number(*v) : "null"; }
+
 std::string Bool(bool b) { return b ? "true" : "false"; }
 
 std::string Quoted(const std::string& s) {
@@ -102,12 +104,21 @@ std::string FormatConfig(const foothold::PipelineConfig& config) {
   y += "    target_cells: " + std::to_string(f.coverage.target_cells) + "\n";
   y += "    inside_threshold: " + Number(f.coverage.inside_threshold) + "\n";
   y += "    outside_threshold: " + Number(f.coverage.outside_threshold) + "\n";
-  y += "up: " + Vector(o.up_W) + "\n";
+  y += "up: " + OptionalVector(o.up_W) + "\n";
   y += "max_slope_deg: " + Number(o.max_slope_deg) + "\n";
   y += "heading: " + OptionalVector(o.heading_W) + "\n";
   y += "contact_tolerance_m: " + Number(o.contact_tolerance_m) + "\n";
   y += "residual_threshold_m: " + Number(o.residual_threshold_m) + "\n";
   y += "residual_reach_m: " + Number(o.residual_reach_m) + "\n";
+  y += "noise_floor_m: " + OptionalNumber(o.noise_floor_m) + "\n";
+  y += "noise_quadratic_per_m: " + OptionalNumber(o.noise_quadratic_per_m) + "\n";
+  y += "residual_sigmas: " + Number(o.residual_sigmas) + "\n";
+  y += "risk_sigmas: " + Number(o.risk_sigmas) + "\n";
+  y += "footprint_cell_m: " + Number(o.footprint_cell_m) + "\n";
+  y += "min_support_share: " + Number(o.min_support_share) + "\n";
+  y += "support_sigmas: " + Number(o.support_sigmas) + "\n";
+  y += "bump_sigmas: " + Number(o.bump_sigmas) + "\n";
+  y += "max_bump_points: " + std::to_string(o.max_bump_points) + "\n";
   y += "score:\n";
   y += "  positive_residual_scale_m: " + Number(o.score.positive_residual_scale_m) + "\n";
   y += "  margin_scale_m: " + Number(o.score.margin_scale_m) + "\n";
@@ -129,6 +140,10 @@ bool Same(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 }
 
 bool Same(const std::optional<Eigen::Vector3d>& a, const std::optional<Eigen::Vector3d>& b) {
+  return a.has_value() == b.has_value() && (!a || Same(*a, *b));
+}
+
+bool Same(const std::optional<double>& a, const std::optional<double>& b) {
   return a.has_value() == b.has_value() && (!a || Same(*a, *b));
 }
 
@@ -171,7 +186,13 @@ bool Same(const foothold::PipelineConfig& a, const foothold::PipelineConfig& b) 
          Same(x.max_slope_deg, y.max_slope_deg) && Same(x.heading_W, y.heading_W) &&
          Same(x.contact_tolerance_m, y.contact_tolerance_m) &&
          Same(x.residual_threshold_m, y.residual_threshold_m) &&
-         Same(x.residual_reach_m, y.residual_reach_m) &&
+         Same(x.residual_reach_m, y.residual_reach_m) && Same(x.noise_floor_m, y.noise_floor_m) &&
+         Same(x.noise_quadratic_per_m, y.noise_quadratic_per_m) &&
+         Same(x.residual_sigmas, y.residual_sigmas) && Same(x.risk_sigmas, y.risk_sigmas) &&
+         Same(x.footprint_cell_m, y.footprint_cell_m) &&
+         Same(x.min_support_share, y.min_support_share) &&
+         Same(x.support_sigmas, y.support_sigmas) && Same(x.bump_sigmas, y.bump_sigmas) &&
+         x.max_bump_points == y.max_bump_points &&
          Same(x.score.positive_residual_scale_m, y.score.positive_residual_scale_m) &&
          Same(x.score.margin_scale_m, y.score.margin_scale_m) &&
          Same(x.score.unstable_factor, y.score.unstable_factor) &&

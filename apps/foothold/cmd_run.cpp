@@ -25,6 +25,7 @@
 #include "foothold/pipeline/config.h"
 #include "foothold/pipeline/map_file.h"
 #include "foothold/pipeline/pipeline.h"
+#include "foothold/pipeline/summary.h"
 #include "foothold/view/html_view.h"
 #include "foothold/view/png_view.h"
 
@@ -40,7 +41,7 @@ struct RunArgs {
   std::string seed_method;
   std::uint64_t random_seed = 0;
   double radius = 0.0;
-  std::vector<double> up;
+  std::string up;
   std::vector<double> heading;
   std::vector<double> viewpoint;
   double max_slope = 0.0;
@@ -111,7 +112,13 @@ PipelineConfig Options(const RunArgs& args) {
   }
   if (args.random_seed_option->count() > 0) o.random_seed = args.random_seed;
   if (args.radius_option->count() > 0) o.radius_m = args.radius;
-  if (!args.up.empty()) o.up_W = ToVector3(args.up);
+  if (!args.up.empty()) {
+    if (args.up == "auto") {
+      o.up_W.reset();
+    } else {
+      o.up_W = ParseVector3(args.up, "--up");
+    }
+  }
   if (!args.heading.empty()) o.heading_W = ToVector3(args.heading);
   if (!args.viewpoint.empty()) o.viewpoint_W = ToVector3(args.viewpoint);
   if (args.max_slope_option->count() > 0) o.max_slope_deg = args.max_slope;
@@ -161,6 +168,32 @@ void CheckBatch(const RunArgs& args) {
   }
 }
 
+// What became of the seeds, by outcome and by rejection test, and the hints (summary.h).
+void PrintSeedSummary(const PipelineResult& result, const PipelineOptions& options) {
+  const SeedSummary summary = SummarizeSeeds(result);
+  std::string line = "run: seeds:";
+  for (std::size_t o = 0; o < kSeedOutcomeCount; ++o) {
+    if (summary.outcomes[o] == 0) continue;
+    line += " " + std::to_string(summary.outcomes[o]) + " " +
+            std::string(ToString(static_cast<SeedOutcome>(o)));
+    if (static_cast<SeedOutcome>(o) == SeedOutcome::kRejected) {
+      std::string by;
+      for (std::size_t r = 1; r < kPatchRejectionCount; ++r) {
+        if (summary.rejections[r] == 0) continue;
+        by += (by.empty() ? "" : ", ") + std::string(ToString(static_cast<PatchRejection>(r))) +
+              " " + std::to_string(summary.rejections[r]);
+      }
+      line += " (" + by + ")";
+    }
+    line += ",";
+  }
+  line.back() = '\n';
+  std::fputs(line.c_str(), stderr);
+  for (const std::string& hint : SeedHints(summary, result, options)) {
+    std::fprintf(stderr, "run: hint: %s\n", hint.c_str());
+  }
+}
+
 // Runs the pipeline on cloud `k` of the batch and writes its outputs; returns whether its map
 // holds any foothold.
 bool RunOne(const RunArgs& args, const PipelineConfig& config, const Foot& foot, std::size_t k) {
@@ -204,6 +237,8 @@ bool RunOne(const RunArgs& args, const PipelineConfig& config, const Foot& foot,
                  name.c_str(), result.seeds.size(), result.map.patches().size(),
                  map["outcomes"]["foothold"].get<int>(), 1e3 * t.total_s, 1e3 * t.index_s,
                  1e3 * t.seeds_s, 1e3 * t.fit_s, 1e3 * t.contact_s, 1e3 * t.map_s);
+    std::fprintf(stderr, "run: %s\n", result.up.explanation.c_str());
+    PrintSeedSummary(result, config.options);
   }
   return !result.map.patches().empty();
 }
@@ -234,20 +269,23 @@ void RegisterRun(CLI::App& app) {
       "--seed", args->seeds,
       "A seed point x,y,z (m, cloud frame), snapped to the nearest cloud point; repeat for more");
   args->seed_count_option =
-      cmd->add_option("--seeds", args->seed_count, "How many seeds to pick (default 100)")
+      cmd->add_option("--seeds", args->seed_count, "How many seeds to pick (default 300)")
           ->excludes(seed);
   args->seed_method_option =
-      cmd->add_option("--seed-method", args->seed_method, "How to pick them (default spread)")
-          ->check(CLI::IsMember({"spread", "salient"}));
+      cmd->add_option("--seed-method", args->seed_method,
+                      "How to pick them: ground (the default: on up-facing ground, even over its "
+                      "area), dense (every ground cell), spread (even over the points) or salient")
+          ->check(CLI::IsMember({"ground", "dense", "spread", "salient"}));
   args->random_seed_option = cmd->add_option(
       "--random-seed", args->random_seed, "Seed of the random choices (default 0; deterministic)");
   args->radius_option = cmd->add_option("--radius", args->radius,
                                         "Neighborhood radius (m); default 1.1x the foot's "
                                         "footprint radius (0.123 m for rect:0.20x0.10)")
                             ->check(CLI::PositiveNumber);
-  AddVector3Option(cmd, "--up", &args->up,
-                   "Up (gravity's opposite) in the cloud frame; default 0,0,1 (world frame). A "
-                   "level camera-frame cloud (y down) needs 0,-1,0");
+  cmd->add_option("--up", args->up,
+                  "Up (gravity's opposite) in the cloud frame: x,y,z, or auto (the default: +z "
+                  "for a cloud registered in a world frame, else the normal of the dominant "
+                  "surfaces the sensor looks down on; the run says which up it used and why)");
   AddVector3Option(cmd, "--heading", &args->heading,
                    "Preferred heading of the foot's x axis (cloud frame); default each patch's x");
   AddVector3Option(cmd, "--viewpoint", &args->viewpoint,

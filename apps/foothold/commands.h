@@ -57,4 +57,9 @@ void RegisterScene(CLI::App& app);
 /// the output names of a batch hold {stem}.
 void RegisterRun(CLI::App& app);
 
+/// `foothold evaluate MAP.json --truth TRUTH.json [--json OUT] [--max-slope DEG]
+/// [--coverage-distance M]`: the map's stable footholds judged against the simulated scene's
+/// truth (scene/truth_evaluation.h): precision and coverage (cmd_evaluate.cpp).
+void RegisterEvaluate(CLI::App& app);
+
 }  // namespace foothold::cli

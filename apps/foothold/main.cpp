@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   foothold::cli::RegisterContact(app);
   foothold::cli::RegisterScene(app);
   foothold::cli::RegisterRun(app);
+  foothold::cli::RegisterEvaluate(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -46,6 +46,10 @@ T FromKeywords(const py::kwargs& kwargs, const char* type_name, Validate validat
 
 void BindOptions(py::module_& m) {
   py::enum_<SeedMethod>(m, "SeedMethod", "How the pipeline picks its seeds when none are given.")
+      .value("ground", SeedMethod::kGround,
+             "Seeds on the ground a foot could use, spread evenly over its area (the default).")
+      .value("dense", SeedMethod::kDense,
+             "Every ground cell's worth of ground seeds (seed_count ignored).")
       .value("spread", SeedMethod::kSpread,
              "Farthest-point sampling (spread_seeds) over at most "
              "PipelineOptions.spread_candidates valid points taken at a regular stride.")

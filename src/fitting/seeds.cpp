@@ -11,6 +11,7 @@
 #include "fitting/radius_predicate.h"
 #include "foothold/common/error.h"
 #include "foothold/fitting/normals.h"
+#include "foothold/fitting/surface_cells.h"
 
 namespace foothold {
 namespace {
@@ -65,6 +66,74 @@ Saliency Evaluate(const PointCloud& cloud, const NeighborhoodIndex& neighborhood
   return s;
 }
 
+// Farthest-point sampling over `points`: the first drawn with std::mt19937_64(random_seed)
+// (its first output modulo the count), each next the point farthest from all taken so far (ties:
+// the lowest index), until `count` are taken, every point coincides with one, or the farthest
+// squared distance falls below stop_sq. Returns indices into `points` in selection order. The
+// nearest-seed distances are updated two lanes at a time (common/lanes.h; the pipeline's seed
+// stage, 300 seeds over 5000 candidates: 3.0 -> 1.7 ms); the farthest point is then the first
+// one at the largest distance, as a strict running maximum would pick it.
+std::vector<std::size_t> FarthestPoints(const std::vector<Eigen::Vector3d>& points,
+                                        std::size_t count, std::uint64_t random_seed,
+                                        double stop_sq,
+                                        const std::vector<Eigen::Vector3d>& taken_before = {}) {
+  std::vector<std::size_t> taken;
+  const std::size_t n = points.size();
+  if (count == 0 || n == 0) return taken;
+  std::mt19937_64 rng(random_seed);
+  std::size_t next = static_cast<std::size_t>(rng() % n);
+  std::vector<double> x(n);
+  std::vector<double> y(n);
+  std::vector<double> z(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    x[k] = points[k].x();
+    y[k] = points[k].y();
+    z[k] = points[k].z();
+  }
+  std::vector<double> nearest_sq(n, std::numeric_limits<double>::infinity());
+  // Points taken before (another set's seeds): the first pick is the point farthest from them.
+  if (!taken_before.empty()) {
+    for (std::size_t k = 0; k < n; ++k) {
+      for (const Eigen::Vector3d& s : taken_before) {
+        nearest_sq[k] = std::min(nearest_sq[k], (points[k] - s).squaredNorm());
+      }
+    }
+    const auto farthest = std::max_element(nearest_sq.begin(), nearest_sq.end());
+    if (!(*farthest > 0.0) || *farthest < stop_sq) return taken;
+    next = static_cast<std::size_t>(farthest - nearest_sq.begin());
+  }
+  taken.reserve(std::min(count, n));
+  while (true) {
+    taken.push_back(next);
+    if (taken.size() == count) break;
+    const Eigen::Vector3d& c = points[next];
+    internal::Lanes best_lanes = internal::Lanes{} - 1.0;
+    std::size_t k = 0;
+    for (; k + internal::kLanes <= n; k += internal::kLanes) {
+      const internal::Lanes dx = internal::LoadLanes(&x[k]) - c.x();
+      const internal::Lanes dy = internal::LoadLanes(&y[k]) - c.y();
+      const internal::Lanes dz = internal::LoadLanes(&z[k]) - c.z();
+      const internal::Lanes nearest =
+          internal::Min(dx * dx + dy * dy + dz * dz, internal::LoadLanes(&nearest_sq[k]));
+      internal::StoreLanes(nearest, &nearest_sq[k]);
+      best_lanes = internal::Max(nearest, best_lanes);
+    }
+    double best = -1.0;
+    for (int lane = 0; lane < internal::kLanes; ++lane) best = std::max(best, best_lanes[lane]);
+    for (; k < n; ++k) {
+      const double dx = x[k] - c.x();
+      const double dy = y[k] - c.y();
+      const double dz = z[k] - c.z();
+      nearest_sq[k] = std::min(dx * dx + dy * dy + dz * dz, nearest_sq[k]);
+      best = std::max(best, nearest_sq[k]);
+    }
+    if (!(best > 0.0) || best < stop_sq) break;
+    next = static_cast<std::size_t>(std::find(nearest_sq.begin(), nearest_sq.end(), best) -
+                                    nearest_sq.begin());
+  }
+  return taken;
+}
+
 }  // namespace
 
 double NeighborhoodRadiusForFoot(double foot_length_m, double foot_width_m) {
@@ -105,53 +174,72 @@ std::vector<std::size_t> SpreadSeeds(const PointCloud& cloud, std::size_t count,
   std::vector<std::size_t> seeds;
   const std::vector<std::size_t> valid = ValidIndices(cloud);
   if (count == 0 || valid.empty()) return seeds;
-  std::mt19937_64 rng(random_seed);
-  std::size_t next = valid[static_cast<std::size_t>(rng() % valid.size())];
-  // The valid points by coordinate, in double (internal::SquaredDistance's arithmetic), for the
-  // two-lane update of the nearest-seed distances (common/lanes.h; the pipeline's seed stage,
-  // 300 seeds over 5000 candidates: 3.0 -> 1.7 ms); the farthest point is then the first one at
-  // the largest distance, as a strict running maximum would pick it.
-  const std::size_t n = valid.size();
-  std::vector<double> x(n);
-  std::vector<double> y(n);
-  std::vector<double> z(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const Eigen::Vector3f& p = cloud.points[valid[k]];
-    x[k] = p.x();
-    y[k] = p.y();
-    z[k] = p.z();
-  }
-  std::vector<double> nearest_sq(n, std::numeric_limits<double>::infinity());
-  seeds.reserve(std::min(count, n));
-  while (true) {
-    seeds.push_back(next);
-    if (seeds.size() == count) break;
-    const Eigen::Vector3d c = cloud.points[next].cast<double>();
-    internal::Lanes best_lanes = internal::Lanes{} - 1.0;
-    std::size_t k = 0;
-    for (; k + internal::kLanes <= n; k += internal::kLanes) {
-      const internal::Lanes dx = internal::LoadLanes(&x[k]) - c.x();
-      const internal::Lanes dy = internal::LoadLanes(&y[k]) - c.y();
-      const internal::Lanes dz = internal::LoadLanes(&z[k]) - c.z();
-      const internal::Lanes nearest =
-          internal::Min(dx * dx + dy * dy + dz * dz, internal::LoadLanes(&nearest_sq[k]));
-      internal::StoreLanes(nearest, &nearest_sq[k]);
-      best_lanes = internal::Max(nearest, best_lanes);
-    }
-    double best = -1.0;
-    for (int lane = 0; lane < internal::kLanes; ++lane) best = std::max(best, best_lanes[lane]);
-    for (; k < n; ++k) {
-      const double dx = x[k] - c.x();
-      const double dy = y[k] - c.y();
-      const double dz = z[k] - c.z();
-      nearest_sq[k] = std::min(dx * dx + dy * dy + dz * dz, nearest_sq[k]);
-      best = std::max(best, nearest_sq[k]);
-    }
-    if (!(best > 0.0)) break;  // every valid point coincides with a seed
-    next = valid[static_cast<std::size_t>(std::find(nearest_sq.begin(), nearest_sq.end(), best) -
-                                          nearest_sq.begin())];
+  std::vector<Eigen::Vector3d> points(valid.size());
+  for (std::size_t k = 0; k < valid.size(); ++k) points[k] = cloud.points[valid[k]].cast<double>();
+  for (const std::size_t k : FarthestPoints(points, count, random_seed, 0.0)) {
+    seeds.push_back(valid[k]);
   }
   return seeds;
+}
+
+void GroundSeedOptions::Validate() const {
+  const std::string p = "GroundSeedOptions.";
+  RequireValue(std::isfinite(cell_size_m) && cell_size_m > 0.0, p + "cell_size_m", cell_size_m,
+               "must be finite and > 0 (m)");
+  RequireValue(up_W.allFinite() && up_W.norm() > 0.0, p + "up_W", up_W.transpose(),
+               "must be a finite nonzero vector");
+  RequireValue(max_slope_deg > 0.0 && max_slope_deg <= 90.0, p + "max_slope_deg", max_slope_deg,
+               "must be in (0, 90] (degrees)");
+  RequireValue(min_points >= 1, p + "min_points", min_points, "must be >= 1");
+  RequireValue(min_width >= 0.0 && min_width < 1.0, p + "min_width", min_width,
+               "must be in [0, 1)");
+  RequireValue(viewpoint_W.allFinite(), p + "viewpoint_W", viewpoint_W.transpose(),
+               "must be finite (m)");
+  RequireValue(max_points >= 1, p + "max_points", max_points, "must be >= 1");
+  RequireValue(std::isfinite(dense_spacing_m) && dense_spacing_m > 0.0, p + "dense_spacing_m",
+               dense_spacing_m, "must be finite and > 0 (m)");
+}
+
+std::vector<Eigen::Vector3d> GroundSeeds(const PointCloud& cloud,
+                                         const GroundSeedOptions& options) {
+  options.Validate();
+  const Eigen::Vector3d up_W = options.up_W.normalized();
+  const double cos_slope = std::cos(options.max_slope_deg * M_PI / 180.0);
+  // The centroids of the ground cells of side `size`, each holding `min_points`.
+  const auto ground = [&](double size, std::size_t min_points) {
+    SurfaceCellOptions cell_options;
+    cell_options.cell_size_m = size;
+    cell_options.max_points = options.max_points;
+    cell_options.min_count = 3;
+    cell_options.viewpoint_W = options.viewpoint_W;
+    const SurfaceCells cells = ComputeSurfaceCells(cloud, cell_options);
+    std::vector<Eigen::Vector3d> centroids_W;
+    for (const SurfaceCell& c : cells.cells) {
+      if (c.count * cells.stride < min_points) continue;
+      if (c.spread_m.y() < options.min_width * size) continue;
+      if (c.normal_W.dot(up_W) < cos_slope) continue;
+      centroids_W.push_back(c.centroid_W);
+    }
+    return centroids_W;
+  };
+  const std::vector<Eigen::Vector3d> coarse_W = ground(options.cell_size_m, options.min_points);
+  std::vector<Eigen::Vector3d> seeds_W;
+  const bool dense = options.count == 0;
+  const double stop_sq = dense ? options.dense_spacing_m * options.dense_spacing_m : 0.0;
+  for (const std::size_t k : FarthestPoints(coarse_W, dense ? coarse_W.size() : options.count,
+                                            options.random_seed, stop_sq)) {
+    seeds_W.push_back(coarse_W[k]);
+  }
+  if (dense || seeds_W.size() >= options.count) return seeds_W;
+  // More seeds than ground cells (a small surface, such as a table top): the rest among the
+  // ground cells of half the side (a quarter of the points), farthest from those taken.
+  const std::vector<Eigen::Vector3d> fine_W =
+      ground(options.cell_size_m / 2.0, std::max<std::size_t>(1, options.min_points / 4));
+  for (const std::size_t k :
+       FarthestPoints(fine_W, options.count - seeds_W.size(), options.random_seed, 0.0, seeds_W)) {
+    seeds_W.push_back(fine_W[k]);
+  }
+  return seeds_W;
 }
 
 Saliency EvaluateSaliency(const PointCloud& cloud, const NeighborhoodIndex& neighborhoods,

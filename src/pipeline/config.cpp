@@ -77,6 +77,10 @@ class ConfigReader {
     for (std::size_t i = 0; i < 3; ++i) v(i) = Number(n[i], key + "[" + std::to_string(i) + "]");
     return v;
   }
+  std::optional<double> OptionalNumber(const YAML::Node& n, const std::string& key) const {
+    if (n.IsNull() || (n.IsScalar() && n.Scalar() == "auto")) return std::nullopt;
+    return Number(n, key);
+  }
   std::optional<Eigen::Vector3d> OptionalVector(const YAML::Node& n, const std::string& key) const {
     if (n.IsNull()) return std::nullopt;
     return Vector(n, key);
@@ -255,7 +259,10 @@ PipelineConfig ParsePipelineConfig(std::string_view text, std::string_view sourc
        {"fit", [&](const YAML::Node& n, const std::string&) { ReadFit(r, n, &o.fit); }},
        {"viewpoint_m",
         [&](const YAML::Node& n, const std::string& k) { o.viewpoint_W = r.OptionalVector(n, k); }},
-       {"up", [&](const YAML::Node& n, const std::string& k) { o.up_W = r.Vector(n, k); }},
+       {"up",
+        [&](const YAML::Node& n, const std::string& k) {
+          o.up_W = n.IsScalar() && n.Scalar() == "auto" ? std::nullopt : r.OptionalVector(n, k);
+        }},
        {"max_slope_deg",
         [&](const YAML::Node& n, const std::string& k) { o.max_slope_deg = r.Number(n, k); }},
        {"heading",
@@ -268,6 +275,28 @@ PipelineConfig ParsePipelineConfig(std::string_view text, std::string_view sourc
         }},
        {"residual_reach_m",
         [&](const YAML::Node& n, const std::string& k) { o.residual_reach_m = r.Number(n, k); }},
+       {"noise_floor_m", [&](const YAML::Node& n,
+                             const std::string& k) { o.noise_floor_m = r.OptionalNumber(n, k); }},
+       {"noise_quadratic_per_m",
+        [&](const YAML::Node& n, const std::string& k) {
+          o.noise_quadratic_per_m = r.OptionalNumber(n, k);
+        }},
+       {"residual_sigmas",
+        [&](const YAML::Node& n, const std::string& k) { o.residual_sigmas = r.Number(n, k); }},
+       {"risk_sigmas",
+        [&](const YAML::Node& n, const std::string& k) { o.risk_sigmas = r.Number(n, k); }},
+       {"footprint_cell_m",
+        [&](const YAML::Node& n, const std::string& k) { o.footprint_cell_m = r.Number(n, k); }},
+       {"min_support_share",
+        [&](const YAML::Node& n, const std::string& k) { o.min_support_share = r.Number(n, k); }},
+       {"support_sigmas",
+        [&](const YAML::Node& n, const std::string& k) { o.support_sigmas = r.Number(n, k); }},
+       {"bump_sigmas",
+        [&](const YAML::Node& n, const std::string& k) { o.bump_sigmas = r.Number(n, k); }},
+       {"max_bump_points",
+        [&](const YAML::Node& n, const std::string& k) {
+          o.max_bump_points = r.Integer<std::size_t>(n, k);
+        }},
        {"score", [&](const YAML::Node& n, const std::string&) { ReadScore(r, n, &o.score); }},
        {"cell_size_m",
         [&](const YAML::Node& n, const std::string& k) { o.cell_size_m = r.Number(n, k); }},

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "foothold/common/error.h"
+#include "foothold/pipeline/summary.h"
 #include "io/file_bytes.h"
 
 namespace foothold {
@@ -38,6 +39,12 @@ nlohmann::json MapFileToJson(const PipelineResult& result, const Foot& foot) {
     }
   }
   out["outcomes"] = outcomes;
+  const SeedSummary summary = SummarizeSeeds(result);
+  nlohmann::json rejections = nlohmann::json::object();
+  for (std::size_t r = 1; r < kPatchRejectionCount; ++r) {
+    rejections[std::string(ToString(static_cast<PatchRejection>(r)))] = summary.rejections[r];
+  }
+  out["rejections"] = rejections;
   out["patches"] = std::move(map["patches"]);
   return out;
 }

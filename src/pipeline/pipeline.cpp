@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <ctime>
+#include <limits>
 #include <mutex>
 #include <string>
 #include <utility>
@@ -81,7 +83,8 @@ std::vector<Eigen::Vector3d> SpreadSeedPoints(const PointCloud& cloud, std::size
 }
 
 std::vector<Eigen::Vector3d> PickSeeds(const PointCloud& cloud, const NeighborhoodIndex& index,
-                                       const PipelineOptions& options) {
+                                       const PipelineOptions& options, const Eigen::Vector3d& up_W,
+                                       const Eigen::Vector3d& viewpoint_W, double radius_m) {
   std::vector<Eigen::Vector3d> seeds_W;
   if (index.valid_count() == 0) return seeds_W;
   if (!options.seed_points_W.empty()) {
@@ -90,13 +93,30 @@ std::vector<Eigen::Vector3d> PickSeeds(const PointCloud& cloud, const Neighborho
     }
     return seeds_W;
   }
-  if (options.seed_count == 0) return seeds_W;
-  if (options.seed_method == SeedMethod::kSpread) {
-    return SpreadSeedPoints(cloud, index.valid_count(), options);
+  const bool dense = options.seed_method == SeedMethod::kDense;
+  if (options.seed_count == 0 && !dense) return seeds_W;
+  switch (options.seed_method) {
+    case SeedMethod::kGround:
+    case SeedMethod::kDense: {
+      GroundSeedOptions ground;
+      ground.cell_size_m = radius_m;
+      ground.dense_spacing_m = 0.9 * radius_m;
+      ground.up_W = up_W;
+      ground.max_slope_deg = options.max_slope_deg;
+      ground.min_points = static_cast<std::size_t>(options.fit.min_points);
+      ground.viewpoint_W = viewpoint_W;
+      ground.count = dense ? 0 : options.seed_count;
+      ground.random_seed = options.random_seed;
+      return GroundSeeds(cloud, ground);
+    }
+    case SeedMethod::kSpread:
+      return SpreadSeedPoints(cloud, index.valid_count(), options);
+    case SeedMethod::kSalient:
+      break;
   }
   SalientSeedOptions salient;
   salient.normal_radius_m = options.salient_normal_radius_m;
-  salient.gravity = -options.up_W;
+  salient.gravity = -up_W;
   salient.max_seeds = options.seed_count;
   salient.max_candidates = std::max<std::size_t>(salient.max_candidates, 50 * options.seed_count);
   salient.random_seed = options.random_seed;
@@ -106,10 +126,102 @@ std::vector<Eigen::Vector3d> PickSeeds(const PointCloud& cloud, const Neighborho
   return seeds_W;
 }
 
-// Stage 4 for one seed: slope, contact, positive residual and score.
+// Whether the origin lies in the convex hull of `points`: unless every point lies strictly on
+// one side of a line through the origin, i.e. unless consecutive directions (sorted by angle)
+// leave a gap larger than pi. A point at the origin contains it.
+bool HullContainsOrigin(const std::vector<Eigen::Vector2d>& points) {
+  std::vector<double> angles;
+  angles.reserve(points.size());
+  for (const Eigen::Vector2d& p : points) {
+    if (p.squaredNorm() == 0.0) return true;
+    angles.push_back(std::atan2(p.y(), p.x()));
+  }
+  if (angles.size() < 2) return false;
+  std::sort(angles.begin(), angles.end());
+  double largest_gap = angles.front() + 2.0 * M_PI - angles.back();
+  for (std::size_t i = 1; i < angles.size(); ++i) {
+    largest_gap = std::max(largest_gap, angles[i] - angles[i - 1]);
+  }
+  return largest_gap <= M_PI;
+}
+
+// The footprint's cells: a grid of about cell_m over the footprint's bounding box, a cell
+// counted when its centre is in the footprint.
+struct FootprintGrid {
+  Eigen::Vector2d lo, size;
+  int nx = 1, ny = 1;
+  std::vector<std::uint8_t> inside;
+
+  FootprintGrid(const Foot& foot, double cell_m) {
+    lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+    Eigen::Vector2d hi = -lo;
+    for (const Eigen::Vector2d& p : foot.FootprintOutline()) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    size = hi - lo;
+    nx = std::max(1, static_cast<int>(std::lround(size.x() / cell_m)));
+    ny = std::max(1, static_cast<int>(std::lround(size.y() / cell_m)));
+    inside.resize(static_cast<std::size_t>(nx * ny));
+    for (int i = 0; i < nx; ++i) {
+      for (int j = 0; j < ny; ++j) inside[Cell(i, j)] = foot.InFootprint(Centre(i, j));
+    }
+  }
+  std::size_t Cell(int i, int j) const { return static_cast<std::size_t>(i * ny + j); }
+  Eigen::Vector2d Centre(int i, int j) const {
+    return {lo.x() + (i + 0.5) * size.x() / nx, lo.y() + (j + 0.5) * size.y() / ny};
+  }
+};
+
+// The footprint at X_WS against the points cloud[i], i in `near` (FootprintCheck): a point within
+// reach_m of the sole marks its cell seen, within support_m supported.
+FootprintCheck CheckFootprint(const Foot& foot, const FootprintGrid& grid, const Pose& X_WS,
+                              const PointCloud& cloud, const std::vector<std::size_t>& near,
+                              double reach_m, double support_m, double bump_m) {
+  FootprintCheck check;
+  // 0: outside the footprint, 1: unseen, 2: seen, 3: supported.
+  std::vector<std::uint8_t> state(grid.inside);
+  const Eigen::Matrix3d R_SW = X_WS.R().transpose();
+  const Eigen::Vector3d t_W = X_WS.t();
+  const Eigen::Vector2d scale(grid.nx / grid.size.x(), grid.ny / grid.size.y());
+  for (const std::size_t k : near) {
+    const Eigen::Vector3d q_S = R_SW * (cloud.points[k].cast<double>() - t_W);
+    const int i = static_cast<int>(std::floor((q_S.x() - grid.lo.x()) * scale.x()));
+    const int j = static_cast<int>(std::floor((q_S.y() - grid.lo.y()) * scale.y()));
+    if (i < 0 || i >= grid.nx || j < 0 || j >= grid.ny) continue;
+    std::uint8_t& s = state[grid.Cell(i, j)];
+    if (s == 0) continue;
+    const double above = q_S.z() - foot.SoleHeight(q_S.head<2>());
+    check.points_high += above > bump_m && above <= reach_m;
+    if (s == 3) continue;
+    const double h = std::abs(above);
+    if (h <= support_m) {
+      s = 3;
+    } else if (h <= reach_m) {
+      s = 2;
+    }
+  }
+  std::vector<Eigen::Vector2d> supported_S;
+  for (int i = 0; i < grid.nx; ++i) {
+    for (int j = 0; j < grid.ny; ++j) {
+      const std::uint8_t s = state[grid.Cell(i, j)];
+      if (s == 0) continue;
+      ++check.cells;
+      check.unseen += s == 1;
+      if (s == 3) {
+        ++check.supported;
+        supported_S.push_back(grid.Centre(i, j));
+      }
+    }
+  }
+  check.centre_supported = HullContainsOrigin(supported_S);
+  return check;
+}
+
+// Stage 4 for one seed: slope, contact, positive residual, footprint and score.
 void AnalyzeSeed(const PointCloud& cloud, const NeighborhoodIndex& index, const Foot& foot,
-                 const PipelineOptions& options, const Eigen::Vector3d& up_W, double reach_ball_m,
-                 SeedResult* out) {
+                 const FootprintGrid& grid, const PipelineOptions& options,
+                 const Eigen::Vector3d& up_W, double reach_ball_m, SeedResult* out) {
   const PatchFit& fit = out->fit.fit;
   if (!fit.patch.has_value()) {
     out->outcome = SeedOutcome::kNoPatch;
@@ -129,7 +241,8 @@ void AnalyzeSeed(const PointCloud& cloud, const NeighborhoodIndex& index, const 
   ContactQuery query;
   query.heading_W = options.heading_W;
   query.contact_tolerance_m = options.contact_tolerance_m;
-  query.residual_threshold_m = options.residual_threshold_m;
+  query.residual_threshold_m =
+      std::max(options.residual_threshold_m, options.risk_sigmas * out->noise_sigma_m);
   ContactAnalysis analysis = AnalyzeContact(patch, foot, query);
   if (!analysis.contact.has_value()) {
     out->outcome = SeedOutcome::kNoContact;
@@ -141,7 +254,16 @@ void AnalyzeSeed(const PointCloud& cloud, const NeighborhoodIndex& index, const 
   std::vector<std::size_t> near;
   index.Radius(contact.X_WS.t(), reach_ball_m, &near);
   contact.residual =
-      ComputePositiveResidual(foot, contact.X_WS, cloud.points, near, options.residual_threshold_m);
+      ComputePositiveResidual(foot, contact.X_WS, cloud.points, near, query.residual_threshold_m);
+  out->footprint = CheckFootprint(foot, grid, contact.X_WS, cloud, near, options.residual_reach_m,
+                                  std::max(0.01, options.support_sigmas * out->noise_sigma_m),
+                                  std::max(0.01, options.bump_sigmas * out->noise_sigma_m));
+  const FootprintCheck& f = out->footprint;
+  // Something under the sole (a risky positive residual) or ground the sensor did not see or
+  // that does not hold the sole: not a foothold to trust.
+  contact.stable = contact.stable && !contact.residual->risky &&
+                   f.points_high < options.max_bump_points && f.unseen == 0 && f.centre_supported &&
+                   static_cast<double>(f.supported) >= options.min_support_share * f.cells;
   out->score = ScoreFoothold(contact.residual->rms_m, contact.stable, contact.support.margin_m,
                              out->slope_rad, options.max_slope_deg * M_PI / 180.0,
                              fit.rms_distance_m, options.fit.max_residual_m, options.score);
@@ -166,6 +288,12 @@ MapPatch MakeMapPatch(const SeedResult& seed) {
   extra["contact"] = contact["contact"];
   extra["slope"] = seed.slope_rad;
   extra["score_terms"] = ScoreTermsToJson(*seed.score);
+  extra["noise_sigma"] = seed.noise_sigma_m;
+  extra["footprint"] = {{"cells", seed.footprint.cells},
+                        {"unseen", seed.footprint.unseen},
+                        {"supported", seed.footprint.supported},
+                        {"centre_supported", seed.footprint.centre_supported},
+                        {"points_high", seed.footprint.points_high}};
   const Pose& X_WS = seed.contact->contact->X_WS;
   p.p_W = X_WS.t();
   p.heading_W = X_WS.R().col(0);
@@ -198,18 +326,33 @@ PipelineResult RunPipeline(const PointCloud& cloud, const Foot& foot,
   const double radius_m = options.radius_m > 0.0
                               ? options.radius_m
                               : NeighborhoodRadiusForFootprint(foot.FootprintRadius());
-  const Eigen::Vector3d up_W = options.up_W.normalized();
+  const Eigen::Vector3d viewpoint_W = options.viewpoint_W.value_or(cloud.sensor_origin);
+  StageClock stage;
+  UpEstimate up;
+  if (options.up_W.has_value()) {
+    up.up_W = options.up_W->normalized();
+    up.source = UpSource::kGiven;
+    up.explanation = "up given";
+  } else {
+    up = EstimateUp(cloud, viewpoint_W);
+  }
+  const Eigen::Vector3d up_W = up.up_W;
   PipelineResult result{PatchMap(up_W, options.cell_size_m > 0.0 ? options.cell_size_m : radius_m),
                         {},
                         radius_m,
-                        options.viewpoint_W.value_or(cloud.sensor_origin),
+                        std::move(up),
+                        viewpoint_W,
                         {}};
-
-  StageClock stage;
+  stage.Stop(&result.timings.up_s, &result.cpu_timings.up_s);
   const NeighborhoodIndex index(cloud);
   stage.Stop(&result.timings.index_s, &result.cpu_timings.index_s);
+  const bool depth_camera = index.method() == NeighborhoodSearch::kImageWindow;
+  const double noise_floor = options.noise_floor_m.value_or(depth_camera ? 0.002 : 0.01);
+  const double noise_quadratic =
+      options.noise_quadratic_per_m.value_or(depth_camera ? 1.5e-3 : 0.0);
 
-  const std::vector<Eigen::Vector3d> seeds_W = PickSeeds(cloud, index, options);
+  const std::vector<Eigen::Vector3d> seeds_W =
+      PickSeeds(cloud, index, options, up_W, viewpoint_W, radius_m);
   stage.Stop(&result.timings.seeds_s, &result.cpu_timings.seeds_s);
 
   // Stage 3: the whole FitPatch sees each neighborhood subsampled to fit.max_points points
@@ -224,17 +367,29 @@ PipelineResult RunPipeline(const PointCloud& cloud, const Foot& foot,
   {
     ProgressReporter report(progress, "fit", seeds_W.size());
     internal::ParallelFor(seeds_W.size(), options.threads, [&](std::size_t s) {
-      result.seeds[s].fit = FitAtSeed(cloud, index, seeds_W[s], fit_options);
+      // The residual test follows the sensor's noise at the seed's range.
+      SeedResult& seed = result.seeds[s];
+      seed.noise_sigma_m = noise_floor + noise_quadratic * (seeds_W[s] - viewpoint_W).squaredNorm();
+      SeedFitOptions at_seed = fit_options;
+      at_seed.fit.max_residual_m =
+          std::max(options.fit.max_residual_m, options.residual_sigmas * seed.noise_sigma_m);
+      // So does the curvature that counts as zero: one that bends the surface by less than the
+      // noise over the patch (k r^2 / 2 <= sigma) cannot be told from a plane, and quantization
+      // stripes of a depth camera would otherwise curve far floor.
+      at_seed.fit.curvature_tolerance = std::max(options.fit.curvature_tolerance,
+                                                 2.0 * seed.noise_sigma_m / (radius_m * radius_m));
+      seed.fit = FitAtSeed(cloud, index, seeds_W[s], at_seed);
       report.Step();
     });
   }
   stage.Stop(&result.timings.fit_s, &result.cpu_timings.fit_s);
 
   const double reach_ball_m = std::hypot(foot.FootprintRadius(), options.residual_reach_m);
+  const FootprintGrid grid(foot, options.footprint_cell_m);
   {
     ProgressReporter report(progress, "contact", seeds_W.size());
     internal::ParallelFor(seeds_W.size(), options.threads, [&](std::size_t s) {
-      AnalyzeSeed(cloud, index, foot, options, up_W, reach_ball_m, &result.seeds[s]);
+      AnalyzeSeed(cloud, index, foot, grid, options, up_W, reach_ball_m, &result.seeds[s]);
       report.Step();
     });
   }

@@ -9,6 +9,10 @@ namespace foothold {
 
 std::string_view ToString(SeedMethod method) {
   switch (method) {
+    case SeedMethod::kGround:
+      return "ground";
+    case SeedMethod::kDense:
+      return "dense";
     case SeedMethod::kSpread:
       return "spread";
     case SeedMethod::kSalient:
@@ -18,9 +22,11 @@ std::string_view ToString(SeedMethod method) {
 }
 
 SeedMethod SeedMethodFromString(std::string_view name, std::string_view field) {
+  if (name == "ground") return SeedMethod::kGround;
+  if (name == "dense") return SeedMethod::kDense;
   if (name == "spread") return SeedMethod::kSpread;
   if (name == "salient") return SeedMethod::kSalient;
-  ThrowInvalid(field, name, "must be \"spread\" or \"salient\"");
+  ThrowInvalid(field, name, "must be \"ground\", \"dense\", \"spread\" or \"salient\"");
 }
 
 FitOptions DefaultPipelineFitOptions() {
@@ -45,8 +51,10 @@ void PipelineOptions::Validate() const {
     RequireValue(viewpoint_W->allFinite(), "viewpoint", viewpoint_W->transpose(),
                  "must be finite (m)");
   }
-  RequireValue(up_W.allFinite() && up_W.norm() > 0.0, "up", up_W.transpose(),
-               "must be a finite nonzero vector");
+  if (up_W.has_value()) {
+    RequireValue(up_W->allFinite() && up_W->norm() > 0.0, "up", up_W->transpose(),
+                 "must be a finite nonzero vector (or auto)");
+  }
   RequireValue(max_slope_deg > 0.0 && max_slope_deg <= 90.0, "max_slope_deg", max_slope_deg,
                "must be in (0, 90] (degrees)");
   if (heading_W.has_value()) {
@@ -59,6 +67,27 @@ void PipelineOptions::Validate() const {
                "residual_threshold_m", residual_threshold_m, "must be a finite length >= 0 (m)");
   RequireValue(std::isfinite(residual_reach_m) && residual_reach_m > 0.0, "residual_reach_m",
                residual_reach_m, "must be a finite length > 0 (m)");
+  if (noise_floor_m.has_value()) {
+    RequireValue(std::isfinite(*noise_floor_m) && *noise_floor_m >= 0.0, "noise_floor_m",
+                 *noise_floor_m, "must be a finite length >= 0 (m)");
+  }
+  if (noise_quadratic_per_m.has_value()) {
+    RequireValue(std::isfinite(*noise_quadratic_per_m) && *noise_quadratic_per_m >= 0.0,
+                 "noise_quadratic_per_m", *noise_quadratic_per_m, "must be finite and >= 0 (1/m)");
+  }
+  RequireValue(std::isfinite(residual_sigmas) && residual_sigmas > 0.0, "residual_sigmas",
+               residual_sigmas, "must be finite and > 0");
+  RequireValue(std::isfinite(risk_sigmas) && risk_sigmas > 0.0, "risk_sigmas", risk_sigmas,
+               "must be finite and > 0");
+  RequireValue(std::isfinite(footprint_cell_m) && footprint_cell_m > 0.0, "footprint_cell_m",
+               footprint_cell_m, "must be a finite length > 0 (m)");
+  RequireValue(min_support_share >= 0.0 && min_support_share <= 1.0, "min_support_share",
+               min_support_share, "must be in [0, 1]");
+  RequireValue(std::isfinite(support_sigmas) && support_sigmas > 0.0, "support_sigmas",
+               support_sigmas, "must be finite and > 0");
+  RequireValue(std::isfinite(bump_sigmas) && bump_sigmas > 0.0, "bump_sigmas", bump_sigmas,
+               "must be finite and > 0");
+  RequireValue(max_bump_points >= 1, "max_bump_points", max_bump_points, "must be >= 1");
   score.Validate();
   RequireValue(std::isfinite(cell_size_m) && cell_size_m >= 0.0, "cell_size_m", cell_size_m,
                "must be a finite length >= 0 (m; 0: the neighborhood radius)");

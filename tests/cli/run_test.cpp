@@ -127,10 +127,11 @@ TEST_F(RunCli, FlagsOverrideTheConfig) {
 }
 
 // A sole bigger than every patch finds no foothold: exit code 1, and the map is still written.
+// (Spread seeds: ground seeds are at most one per ground cell of the 2 m radius, fewer than 10.)
 TEST_F(RunCli, NoFootholdExits1WithAnEmptyMap) {
   const test::CommandResult r =
-      Cli("run " + Path("scene.pcd") + " --foot rect:3x2 --seeds 10 --quiet --out " +
-          Path("none.json"));
+      Cli("run " + Path("scene.pcd") + " --foot rect:3x2 --seeds 10 --seed-method spread " +
+          "--quiet --out " + Path("none.json"));
   EXPECT_EQ(r.exit_code, 1) << r.err;
   const nlohmann::json map = nlohmann::json::parse(Read("none.json"));
   EXPECT_TRUE(map["patches"].empty());

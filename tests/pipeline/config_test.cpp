@@ -130,10 +130,10 @@ TEST(PipelineConfig, DefaultFileHoldsEveryDefault) {
 
 TEST(PipelineConfig, KeysOverrideAndOthersStay) {
   const PipelineConfig c = ParsePipelineConfig(
-      "seed_count: 300\nup: [0, -1, 0]\nheading: [1, 0, 0]\nfit:\n  max_points: 0\n"
+      "seed_count: 120\nup: [0, -1, 0]\nheading: [1, 0, 0]\nfit:\n  max_points: 0\n"
       "  surface: plane\nseed_points_m: [[1, 2, 3], [4, 5, 6]]\nthreads: 2\n",
       "test.yaml");
-  EXPECT_EQ(c.options.seed_count, 300u);
+  EXPECT_EQ(c.options.seed_count, 120u);
   EXPECT_EQ(c.options.up_W, Eigen::Vector3d(0, -1, 0));
   EXPECT_EQ(c.options.heading_W, Eigen::Vector3d(1, 0, 0));
   EXPECT_EQ(c.options.fit.max_points, 0);
@@ -143,7 +143,16 @@ TEST(PipelineConfig, KeysOverrideAndOthersStay) {
   EXPECT_EQ(c.options.threads, 2);
   EXPECT_EQ(c.options.max_slope_deg, 35.0);
   EXPECT_FALSE(c.foot.has_value());
-  EXPECT_EQ(ParsePipelineConfig("", "empty.yaml").options.seed_count, 100u);
+  EXPECT_EQ(ParsePipelineConfig("", "empty.yaml").options.seed_count, 300u);
+  // up: auto (and null) leave up to EstimateUp; so do the noise model's auto values.
+  const PipelineConfig automatic = ParsePipelineConfig(
+      "up: auto\nnoise_floor_m: auto\nnoise_quadratic_per_m: 0.002\nseed_method: dense\n",
+      "auto.yaml");
+  EXPECT_FALSE(automatic.options.up_W.has_value());
+  EXPECT_FALSE(automatic.options.noise_floor_m.has_value());
+  EXPECT_EQ(automatic.options.noise_quadratic_per_m, 0.002);
+  EXPECT_EQ(automatic.options.seed_method, SeedMethod::kDense);
+  EXPECT_FALSE(ParsePipelineConfig("up: null\n", "null.yaml").options.up_W.has_value());
 }
 
 TEST(PipelineConfig, ErrorsNameFileLineAndKey) {

@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,7 +36,8 @@ struct Summary {
   int planes = 0;
   int curved = 0;
   int partial = 0;         ///< point or line contacts
-  int stable_surface = 0;  ///< of the planes: stable full-sole contacts
+  int surface = 0;         ///< of the planes: full-sole contacts
+  int stable_surface = 0;  ///< of those: stable (not risky, footprint seen and supported)
   std::vector<double> plane_residuals_m;
   std::vector<double> plane_positive_residuals_m;
 };
@@ -60,6 +62,7 @@ Summary Summarize(const PipelineResult& result, Keep keep) {
       continue;
     }
     ++s.planes;
+    s.surface += contact.set.type == ContactType::kSurface;
     s.stable_surface += contact.stable && contact.set.type == ContactType::kSurface;
     s.plane_residuals_m.push_back(seed.fit.fit.rms_distance_m);
     s.plane_positive_residuals_m.push_back(contact.residual->rms_m);
@@ -82,7 +85,11 @@ void ExpectFlatFloor(const Summary& s) {
   // Most are planes; the others are nearly flat paraboloids where the neighborhood takes in
   // a chair leg, a box edge or a wall.
   EXPECT_GE(s.planes, 0.45 * s.footholds);
-  EXPECT_EQ(s.stable_surface, s.planes);
+  // Every plane gives a full-sole contact; a few are not stable, each for a footprint reason (a
+  // cell of the sole over unseen ground, too little support, or points high above the sole: a
+  // chair leg, a box edge) or a risky positive residual.
+  EXPECT_EQ(s.surface, s.planes);
+  EXPECT_GE(s.stable_surface, 0.9 * s.planes);
   EXPECT_LT(Median(s.plane_residuals_m), 0.006);
   const double pr = Median(s.plane_positive_residuals_m);
   EXPECT_GT(pr, 0.0005);
@@ -159,6 +166,9 @@ TEST(PipelineReal, TableTopGivesLevelFlatFootholds) {
   FOOTHOLD_REAL_DATA_FILE(path, "table_scene_mug_stereo_textured.pcd");
   PipelineOptions options;
   options.seed_count = 300;
+  // Spread seeds: 300 of them over the points put about a hundred on the table, where the
+  // default ground seeds have only 76 places (the table's ground cells; 2 footholds).
+  options.seed_method = SeedMethod::kSpread;
   options.up_W = Eigen::Vector3d(0.013, -0.836, -0.549);
   options.threads = 0;
   const PipelineResult result = RunOn(path, options);
@@ -195,6 +205,60 @@ TEST(PipelineReal, SameRandomSeedAndAnyThreadCountGiveTheSameMap) {
   EXPECT_EQ(a, b);
   options.random_seed = 12;
   EXPECT_NE(MapFileToJson(RunPipeline(cloud, *foot, options), *foot).dump(), a);
+}
+
+// The defaults, as a new user runs them: no up (EstimateUp finds it), ground seeds, the
+// sensor-aware validation. What a roboticist would mark by hand on each shared cloud, measured at
+// 300 seeds (docs/pipeline.md), with about half of it required here:
+//  - tilted-steps.pcd (lidar, a floor with a block staircase): 144 stable footholds, 143 on the
+//    floor (the block tops' footholds mostly lose their map cell to the floor's beside them);
+//  - terrain_med.pcd (lidar, a cinder-block field): 72 stable, on the ground and the block tops;
+//  - 0000_cloud.pcd (Kinect v2 looking down at a carpeted stair): 29 stable on the two treads and
+//    the floor;
+//  - region_growing_rgb_tutorial.pcd (Kinect, an office floor): 103 stable on the floor;
+//  - TUM_depth.png (Kinect, an office floor and a desk): 53 stable, 41 on the floor.
+// Every stable foothold is near level (a slope under 25 degrees) with a positive residual of
+// millimetres.
+TEST(PipelineReal, DefaultsFindTheSupportSurfacesWithoutUp) {
+  const std::unique_ptr<Foot> foot = ParseFoot("rect:0.20x0.10");
+  const struct {
+    const char* file;
+    std::optional<Eigen::Vector3d> viewpoint_W;
+    int min_stable;
+  } cases[] = {
+      {"tilted-steps.pcd", Eigen::Vector3d(0.248, 0.012, 1.806), 70},
+      {"terrain_med.pcd", Eigen::Vector3d(-0.029, -0.007, 0.088), 35},
+      {"0000_cloud.pcd", std::nullopt, 14},
+      {"region_growing_rgb_tutorial.pcd", std::nullopt, 50},
+      {"TUM_depth.png", std::nullopt, 25},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.file);
+    FOOTHOLD_REAL_DATA_FILE(path, c.file);
+    CloudReadOptions read;
+    read.depth_units_per_meter = 5000.0;
+    read.intrinsics = PinholeIntrinsics{525.0, 525.0, 319.5, 239.5};
+    const PointCloud cloud = ReadCloud(path, read);
+    PipelineOptions options;
+    options.viewpoint_W = c.viewpoint_W;
+    options.threads = 0;
+    const PipelineResult result = RunPipeline(cloud, *foot, options);
+    EXPECT_NE(result.up.source, UpSource::kGiven);
+    int stable = 0;
+    std::vector<double> positive_residuals_m;
+    for (const SeedResult& seed : result.seeds) {
+      if (!seed.map_index.has_value() || !seed.contact->contact->stable) continue;
+      ++stable;
+      EXPECT_LT(seed.slope_rad, 25.0 * M_PI / 180.0);
+      EXPECT_FALSE(seed.contact->contact->residual->risky);
+      EXPECT_EQ(seed.footprint.unseen, 0u);
+      positive_residuals_m.push_back(seed.contact->contact->residual->rms_m);
+    }
+    std::cout << c.file << ": " << stable << " stable footholds, median positive residual "
+              << 1e3 * Median(positive_residuals_m) << " mm; " << result.up.explanation << "\n";
+    EXPECT_GE(stable, c.min_stable);
+    EXPECT_LT(Median(positive_residuals_m), 0.008);
+  }
 }
 
 }  // namespace

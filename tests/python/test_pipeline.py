@@ -246,7 +246,7 @@ def test_the_default_config_is_the_defaults():
     assert defaults.fit.max_points == foothold.DEFAULT_PIPELINE_MAX_POINTS == 256
     assert foothold.default_pipeline_fit_options().max_points == 256
     assert defaults.viewpoint_W is None and defaults.heading_W is None
-    assert defaults.threads == 1 and defaults.seed_count == 100
+    assert defaults.threads == 1 and defaults.seed_count == 300
 
 
 def test_map_files_round_trip(tmp_path):

@@ -10,6 +10,7 @@
 //     its value and threshold; the tests after it are not run (their values stay NaN).
 #pragma once
 
+#include <cstddef>
 #include <limits>
 #include <optional>
 #include <span>
@@ -35,6 +36,8 @@ enum class PatchRejection {
   kResidual,         ///< RMS distance above max_residual_m.
   kCoverage,         ///< Coverage below min_coverage.
 };
+/// The number of PatchRejection values.
+inline constexpr std::size_t kPatchRejectionCount = 8;
 
 /// "none", "surface_fit", "boundary_fit", "too_few_points", "curvature_bounds",
 /// "curvature_extent", "residual" or "coverage".

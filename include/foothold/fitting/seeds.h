@@ -57,6 +57,47 @@ std::vector<SnappedPoint> SnapToCloud(const PointCloud& cloud,
 std::vector<std::size_t> SpreadSeeds(const PointCloud& cloud, std::size_t count,
                                      std::uint64_t random_seed);
 
+/// Seeds where a foot can go (GroundSeeds).
+struct GroundSeedOptions {
+  /// The side (m) of the cells the cloud's surfaces are summarized in (surface_cells.h), > 0;
+  /// the pipeline uses its neighborhood radius, so that a cell is about one patch.
+  double cell_size_m = 0.123;
+  /// Up (any length > 0) in the cloud frame.
+  Eigen::Vector3d up_W = Eigen::Vector3d::UnitZ();
+  /// A cell whose normal is more than this (degrees) from up is not ground, in (0, 90].
+  double max_slope_deg = 35.0;
+  /// A cell must hold at least this many cloud points, >= 1 (a patch's FitOptions::min_points).
+  std::size_t min_points = 10;
+  /// A cell's points must spread across at least this fraction of the cell in both directions
+  /// of the surface (spread_m.y >= min_width * cell_size_m), in [0, 1): points along one line,
+  /// such as one ring of a lidar, give no patch.
+  double min_width = 0.1;
+  /// Normals are turned to the side of this point (m, cloud frame): the sensor.
+  Eigen::Vector3d viewpoint_W = Eigen::Vector3d::Zero();
+  /// How many seeds; 0: dense, every ground cell's worth (farthest-point sampling until the
+  /// next seed would be closer than dense_spacing_m to one already taken).
+  std::size_t count = 100;
+  /// The dense seeds' spacing (m), > 0.
+  double dense_spacing_m = 0.1;
+  /// Seed of the first choice (as SpreadSeeds).
+  std::uint64_t random_seed = 0;
+  /// The cells use at most about this many valid points (SurfaceCellOptions::max_points), >= 1.
+  std::size_t max_points = 60000;
+
+  /// @throws std::invalid_argument naming the option, its value and the rule it breaks.
+  void Validate() const;
+};
+
+/// Seeds on the surfaces a foot could use, spread evenly over their area (not over the points,
+/// whose density falls with range): the cloud is summarized in cells (ComputeSurfaceCells), a
+/// cell is ground when it holds min_points, spreads over min_width of the cell both ways and
+/// faces up within max_slope_deg, and the seeds are the centroids of ground cells picked by
+/// farthest-point sampling among them. When count exceeds the ground cells (a small surface such
+/// as a table top), the rest are picked the same way among the ground cells of half the side
+/// (holding a quarter of min_points), farthest from those already taken. Deterministic;
+/// O(points + count x cells). Returns the seed points (m, cloud frame) in selection order.
+std::vector<Eigen::Vector3d> GroundSeeds(const PointCloud& cloud, const GroundSeedOptions& options);
+
 /// Saliency (Kanoulas and Vona, ICRA 2014): the difference of normals (DoN) and the difference
 /// of the normal and gravity (DoNG).
 struct SalientSeedOptions {

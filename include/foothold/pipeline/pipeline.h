@@ -29,6 +29,7 @@
 #include "foothold/fitting/seed_fit.h"
 #include "foothold/io/point_cloud.h"
 #include "foothold/map/patch_map.h"
+#include "foothold/pipeline/gravity.h"
 #include "foothold/pipeline/pipeline_options.h"
 #include "foothold/pipeline/score.h"
 
@@ -42,9 +43,23 @@ enum class SeedOutcome {
   kTooSteep,   ///< The patch normal is more than max_slope_deg from up.
   kNoContact,  ///< The foot has no contact on the patch (ContactAnalysis::reason says why).
 };
+/// The number of SeedOutcome values.
+inline constexpr std::size_t kSeedOutcomeCount = 5;
 
 /// "foothold", "no_patch", "rejected", "too_steep" or "no_contact".
 std::string_view ToString(SeedOutcome outcome);
+
+/// The sole's footprint against the cloud, in cells of about PipelineOptions::footprint_cell_m.
+struct FootprintCheck {
+  std::size_t cells = 0;          ///< Footprint cells (their centre in the footprint).
+  std::size_t unseen = 0;         ///< Cells without a cloud point within reach of the sole.
+  std::size_t supported = 0;      ///< Cells with a point within the support distance of the sole.
+  bool centre_supported = false;  ///< The sole centre is inside the supported cells' hull.
+  /// Points over the footprint more than the bump height (PipelineOptions::bump_sigmas) above
+  /// the sole (and within reach): a rock or an edge under part of the sole, which the positive
+  /// residual's RMS over the whole footprint can dilute.
+  std::size_t points_high = 0;
+};
 
 /// One seed's result.
 struct SeedResult {
@@ -57,6 +72,11 @@ struct SeedResult {
   std::optional<ContactAnalysis> contact;
   /// The score (kFoothold only).
   std::optional<FootholdScore> score;
+  /// The sensor's noise sigma(rho) at the seed (m; PipelineOptions::noise_floor_m).
+  double noise_sigma_m = 0.0;
+  /// The footprint check (kFoothold only): a stable contact stays stable only when no cell is
+  /// unseen, supported / cells >= min_support_share and the centre is in the supported hull.
+  FootprintCheck footprint;
   /// Index into the map's patches() when this seed's foothold is in the map; absent when it is
   /// not a foothold or a better one took its cell.
   std::optional<std::size_t> map_index;
@@ -64,6 +84,7 @@ struct SeedResult {
 
 /// Seconds per stage.
 struct PipelineTimings {
+  double up_s = 0.0;
   double index_s = 0.0;
   double seeds_s = 0.0;
   double fit_s = 0.0;
@@ -81,6 +102,8 @@ struct PipelineResult {
   std::vector<SeedResult> seeds = {};
   /// The neighborhood radius used (m).
   double radius_m = 0.0;
+  /// The up used (cloud frame W) and how it was found (gravity.h).
+  UpEstimate up;
   /// The viewpoint the normals point to (m, W).
   Eigen::Vector3d viewpoint_W = Eigen::Vector3d::Zero();
   /// Wall-clock seconds per stage (steady clock).

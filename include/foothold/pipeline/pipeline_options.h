@@ -19,6 +19,12 @@ namespace foothold {
 
 /// How the pipeline picks its seeds when none are given.
 enum class SeedMethod {
+  /// Seeds on the ground a foot could use, spread evenly over its area (GroundSeeds, seeds.h,
+  /// in cells of the neighborhood radius): seed_count of them.
+  kGround,
+  /// Every ground cell's worth of GroundSeeds (seed_count is ignored): a map of all support
+  /// surfaces, about one seed per map cell.
+  kDense,
   /// Farthest-point sampling (SpreadSeeds, seeds.h) over at most
   /// PipelineOptions::spread_candidates valid points taken at a regular stride.
   kSpread,
@@ -26,7 +32,7 @@ enum class SeedMethod {
   kSalient,
 };
 
-/// "spread" or "salient".
+/// "ground", "dense", "spread" or "salient".
 std::string_view ToString(SeedMethod method);
 /// @throws std::invalid_argument naming `field` for an unknown name.
 SeedMethod SeedMethodFromString(std::string_view name, std::string_view field = "seed_method");
@@ -50,8 +56,8 @@ struct PipelineOptions {
   /// (SnapToCloud). When not empty, seed_count and seed_method are ignored.
   std::vector<Eigen::Vector3d> seed_points_W;
   /// How many seeds to pick without given points, >= 0.
-  std::size_t seed_count = 100;
-  SeedMethod seed_method = SeedMethod::kSpread;
+  std::size_t seed_count = 300;
+  SeedMethod seed_method = SeedMethod::kGround;
   /// kSpread: the farthest-point sampling runs over at most this many valid points (every s-th
   /// valid point, s = ceil(valid / spread_candidates)), >= 1. Its cost is seed_count x this, so
   /// the default 5000 keeps 300 seeds on a 640 x 480 frame at about 2 ms while the candidates
@@ -76,10 +82,11 @@ struct PipelineOptions {
 
   // ---- Gravity and slope ----
 
-  /// Up in the cloud frame (gravity's opposite; any length > 0, normalized). Default +z: a
-  /// world-frame cloud such as `foothold scene`'s. A camera-frame cloud (x right, y down, z
-  /// forward) held level needs (0, -1, 0).
-  Eigen::Vector3d up_W = Eigen::Vector3d::UnitZ();
+  /// Up in the cloud frame (gravity's opposite; any length > 0, normalized). Absent (the
+  /// default, "auto"): found by EstimateUp's rule (gravity.h: +z for a cloud registered in a
+  /// world frame, else the normal of the dominant surfaces facing the sensor from below it);
+  /// PipelineResult::up says which up was used and how it was found.
+  std::optional<Eigen::Vector3d> up_W;
   /// A patch whose normal is more than this (degrees) from up is too steep to stand on, in
   /// (0, 90]. 35 degrees: ICRA 2014's DoNG threshold n . (-g) >= 0.8195 = cos 35 deg.
   double max_slope_deg = 35.0;
@@ -97,6 +104,38 @@ struct PipelineOptions {
   /// above or below, > 0: the points in the ball of radius sqrt(R^2 + h^2) about the sole
   /// centre (R the footprint radius), which holds every footprint point at most h from the sole.
   double residual_reach_m = 0.10;
+
+  // ---- The sensor's noise ----
+
+  /// The depth noise (m, one standard deviation) of a point at range rho (m) from the viewpoint:
+  /// sigma(rho) = noise_floor_m + noise_quadratic_per_m rho^2. The quadratic term is that of
+  /// triangulating sensors (structured light, stereo: Khoshelham and Oude Elberink 2012 measure
+  /// about 1.5e-3 rho^2 for the Kinect). Absent, each is chosen by the cloud's kind: clouds
+  /// searched by the image window (organized pinhole clouds: depth cameras) get 2 mm and
+  /// 1.5e-3 1/m; the others (lidars, whose noise does not grow with range, at 1-3 cm for the
+  /// time-of-flight scanners robots carry, and elevation maps) get 1 cm and 0. Both >= 0.
+  std::optional<double> noise_floor_m;
+  std::optional<double> noise_quadratic_per_m;
+  /// A patch at range rho passes the residual test when its RMS distance is at most
+  /// max(fit.max_residual_m, residual_sigmas sigma(rho)), > 0.
+  double residual_sigmas = 3.0;
+  /// The positive residual is risky above max(residual_threshold_m, risk_sigmas sigma(rho)):
+  /// the RMS height of sensor noise above a sole is about sigma, so a risky sole has something
+  /// under it, > 0.
+  double risk_sigmas = 2.0;
+  /// The sole's footprint is checked in cells of about this side (m), > 0: a cell with no cloud
+  /// point within residual_reach_m of the sole is unseen ground, and a foothold over unseen
+  /// ground is not stable (SeedResult::footprint).
+  double footprint_cell_m = 0.05;
+  /// A stable foothold needs at least this share of its footprint cells supported (a point
+  /// within support_sigmas sigma(rho), at least 1 cm, of the sole), in [0, 1], and the sole
+  /// centre inside the hull of the supported cells.
+  double min_support_share = 0.5;
+  double support_sigmas = 3.0;
+  /// A stable foothold has fewer than max_bump_points points more than max(1 cm, bump_sigmas
+  /// sigma(rho)) above its sole (Gaussian noise passes 4 sigma once in 30 000 points), >= 1.
+  double bump_sigmas = 4.0;
+  std::size_t max_bump_points = 5;
 
   // ---- Score and map ----
 

@@ -1,0 +1,47 @@
+// The pipeline with its defaults (no up given: EstimateUp; ground seeds; the sensor-aware
+// validation and footprint checks) on several noise seeds of the built-in scene, judged against
+// the scene's truth (scene/truth_evaluation.h): the stable footholds are truly safe and cover the
+// seen up-facing ground. Measured at 300 seeds on noise seeds 1-6 (docs/pipeline.md): precision
+// 1.000, 1.000, 1.000, 0.988, 0.989, 0.989 (504 of 507 stable footholds truly safe, each unsafe
+// one a sole corner over a rock's edge), coverage 0.79-0.83.
+#include <memory>
+
+#include <gtest/gtest.h>
+
+#include "foothold/contact/foot_factory.h"
+#include "foothold/pipeline/pipeline.h"
+#include "foothold/scene/truth_evaluation.h"
+#include "pipeline/scene_cloud.h"
+
+namespace foothold {
+namespace {
+
+TEST(PipelineTruth, StableFootholdsAreSafeAndCoverTheSeenGround) {
+  const std::unique_ptr<Foot> foot = ParseFoot("rect:0.20x0.10");
+  std::size_t stable = 0, safe = 0;
+  for (const std::uint64_t seed : {1u, 2u, 4u}) {
+    SCOPED_TRACE(seed);
+    const SimulatedScan& scan = test::SceneScan(640, 480, seed);
+    PipelineOptions options;
+    options.threads = 0;
+    const PipelineResult result = RunPipeline(scan.cloud, *foot, options);
+    EXPECT_EQ(result.up.source, UpSource::kViewpoint);
+    std::vector<SoleClaim> claims;
+    for (const SeedResult& s : result.seeds) {
+      if (!s.map_index.has_value()) continue;
+      claims.push_back(
+          {s.contact->contact->X_WS, Eigen::Vector2d(0.10, 0.05), s.contact->contact->stable});
+    }
+    const TruthEvaluation e = EvaluateFootholds(DefaultTerrain(), DepthCamera{}, scan, claims);
+    std::cout << "seed " << seed << ": " << claims.size() << " footholds, " << e.stable
+              << " stable, " << e.stable_safe << " truly safe, coverage " << e.coverage << "\n";
+    EXPECT_GE(e.coverage, 0.75);
+    EXPECT_GE(e.stable, 60u);
+    stable += e.stable;
+    safe += e.stable_safe;
+  }
+  EXPECT_GE(static_cast<double>(safe) / static_cast<double>(stable), 0.99);
+}
+
+}  // namespace
+}  // namespace foothold
