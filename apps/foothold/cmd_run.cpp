@@ -1,5 +1,5 @@
 // foothold run CLOUD... --foot rect:LxW|sphere:R [--seeds N | --seed X,Y,Z ...] [--radius R]
-//                       [--up X,Y,Z] [--heading X,Y,Z] [--max-slope DEG] [--config FILE]
+//                       [--up auto|X,Y,Z] [--heading X,Y,Z] [--max-slope DEG] [--config FILE]
 //                       [--out map.json] [--view map.html] [--png map.png] ...
 // The whole pipeline (pipeline/pipeline.h) on each cloud: the patch map as JSON (map_file.h),
 // and optionally the HTML view and the PNG picture of it. Several clouds make a batch, whose

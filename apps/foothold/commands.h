@@ -51,7 +51,7 @@ void RegisterContact(CLI::App& app);
 /// in the world frame (z up, m), and its ground truth as JSON (cmd_scene.cpp).
 void RegisterScene(CLI::App& app);
 
-/// `foothold run CLOUD... --foot SPEC [--seeds N | --seed X,Y,Z ...] [--radius R] [--up X,Y,Z]
+/// `foothold run CLOUD... --foot SPEC [--seeds N | --seed X,Y,Z ...] [--radius R] [--up auto|X,Y,Z]
 /// [--heading X,Y,Z] [--max-slope DEG] [--config FILE] [--out FILE] [--view FILE] [--png FILE]`:
 /// the whole pipeline on each cloud, writing its patch map (pipeline/map_file.h; cmd_run.cpp);
 /// the output names of a batch hold {stem}.

@@ -546,6 +546,8 @@ class PatchMap:
 
 # ---- pipeline ----
 class SeedMethod(enum.Enum):
+    ground = ...
+    dense = ...
     spread = ...
     salient = ...
 
@@ -573,12 +575,21 @@ class PipelineOptions:
     radius_m: float
     fit: FitOptions
     viewpoint_W: Optional[_F64]
-    up_W: _F64
+    up_W: Optional[_F64]
     max_slope_deg: float
     heading_W: Optional[_F64]
     contact_tolerance_m: float
     residual_threshold_m: float
     residual_reach_m: float
+    noise_floor_m: Optional[float]
+    noise_quadratic_per_m: Optional[float]
+    residual_sigmas: float
+    risk_sigmas: float
+    footprint_cell_m: float
+    min_support_share: float
+    support_sigmas: float
+    bump_sigmas: float
+    max_bump_points: int
     score: ScoreOptions
     cell_size_m: float
     threads: int
@@ -631,6 +642,29 @@ def score_foothold(positive_residual_m: float, stable: bool, margin_m: float, sl
                    max_slope_rad: float, fit_rms_m: float, max_residual_m: float,
                    options: ScoreOptions = ...) -> FootholdScore: ...
 
+class FootprintCheck:
+    cells: int
+    unseen: int
+    supported: int
+    centre_supported: bool
+    points_high: int
+
+class UpSource(enum.Enum):
+    given = ...
+    viewpoint = ...
+    surfaces = ...
+    default = ...
+
+class UpEstimate:
+    up_W: _F64
+    source: UpSource
+    group_area_m2: float
+    flat_area_m2: float
+    camera_frame: bool
+    explanation: str
+
+def estimate_up(cloud: PointCloud, viewpoint_W: Optional[_Vec3] = None) -> UpEstimate: ...
+
 class SeedResult:
     fit: SeedFit
     outcome: SeedOutcome
@@ -638,8 +672,11 @@ class SeedResult:
     contact: Optional[ContactAnalysis]
     score: Optional[FootholdScore]
     map_index: Optional[int]
+    noise_sigma_m: float
+    footprint: FootprintCheck
 
 class PipelineTimings:
+    up_s: float
     index_s: float
     seeds_s: float
     fit_s: float
@@ -651,6 +688,7 @@ class PipelineResult:
     map: PatchMap
     seeds: list[SeedResult]
     radius_m: float
+    up: UpEstimate
     viewpoint_W: _F64
     timings: PipelineTimings
     cpu_timings: PipelineTimings

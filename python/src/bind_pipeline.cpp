@@ -107,7 +107,7 @@ void BindOptions(py::module_& m) {
           "cloud point. When not empty, seed_count and seed_method are ignored. Reads a copy; "
           "assign to change.")
       .def_readwrite("seed_count", &PipelineOptions::seed_count,
-                     "How many seeds to pick without given points, >= 0 (100).")
+                     "How many seeds to pick without given points, >= 0 (300).")
       .def_readwrite("seed_method", &PipelineOptions::seed_method)
       .def_readwrite("spread_candidates", &PipelineOptions::spread_candidates,
                      "spread: the farthest-point sampling runs over at most this many valid "
@@ -131,8 +131,8 @@ void BindOptions(py::module_& m) {
                      "given as an array).")
       .def_readwrite("up_W", &PipelineOptions::up_W,
                      "Up in the cloud frame (gravity's opposite; any length > 0, normalized). "
-                     "Default +z: a world-frame cloud. A level camera-frame cloud (x right, y "
-                     "down, z forward) needs (0, -1, 0).")
+                     "None (the default): found by estimate_up's rule; PipelineResult.up says "
+                     "which up was used and how.")
       .def_readwrite("max_slope_deg", &PipelineOptions::max_slope_deg,
                      "A patch whose normal is more than this (degrees) from up is too steep to "
                      "stand on, in (0, 90] (35: ICRA 2014's DoNG threshold).")
@@ -146,6 +146,27 @@ void BindOptions(py::module_& m) {
       .def_readwrite("residual_reach_m", &PipelineOptions::residual_reach_m,
                      "The positive residual counts the cloud points within this distance (m) "
                      "of the sole plane, above or below, > 0 (0.10).")
+      .def_readwrite("noise_floor_m", &PipelineOptions::noise_floor_m,
+                     "sigma(rho) = noise_floor_m + noise_quadratic_per_m rho^2 (m) at range rho; "
+                     "None: 0.002 for depth cameras (image-window clouds), 0.01 otherwise.")
+      .def_readwrite("noise_quadratic_per_m", &PipelineOptions::noise_quadratic_per_m,
+                     "None: 1.5e-3 (1/m) for depth cameras, 0 otherwise.")
+      .def_readwrite("residual_sigmas", &PipelineOptions::residual_sigmas,
+                     "Residual test: rms <= max(fit.max_residual_m, this x sigma), > 0 (3).")
+      .def_readwrite("risk_sigmas", &PipelineOptions::risk_sigmas,
+                     "Risky: positive residual > max(residual_threshold_m, this x sigma), > 0 "
+                     "(2).")
+      .def_readwrite("footprint_cell_m", &PipelineOptions::footprint_cell_m,
+                     "The footprint check's cells (m), > 0 (0.05).")
+      .def_readwrite("min_support_share", &PipelineOptions::min_support_share,
+                     "A stable foothold's least share of supported footprint cells, in [0, 1] "
+                     "(0.5).")
+      .def_readwrite("support_sigmas", &PipelineOptions::support_sigmas,
+                     "Support: a point within max(1 cm, this x sigma) of the sole, > 0 (3).")
+      .def_readwrite("bump_sigmas", &PipelineOptions::bump_sigmas,
+                     "A bump: a point more than max(1 cm, this x sigma) above the sole, > 0 (4).")
+      .def_readwrite("max_bump_points", &PipelineOptions::max_bump_points,
+                     "A stable foothold has fewer bump points than this, >= 1 (5).")
       .def_readwrite("score", &PipelineOptions::score)
       .def_readwrite("cell_size_m", &PipelineOptions::cell_size_m,
                      "Side of the map's ground cells (m), >= 0; 0: the neighborhood radius.")
@@ -272,6 +293,44 @@ void BindResults(py::module_& m) {
         "their range are clamped. Raises ValueError if an input is not finite, max_slope_rad or "
         "max_residual_m is not > 0, or options are invalid.");
 
+  py::class_<FootprintCheck>(m, "FootprintCheck",
+                             "The sole's footprint against the cloud, in cells of about "
+                             "PipelineOptions.footprint_cell_m.")
+      .def_readonly("cells", &FootprintCheck::cells, "Footprint cells.")
+      .def_readonly("unseen", &FootprintCheck::unseen,
+                    "Cells without a cloud point within reach of the sole.")
+      .def_readonly("supported", &FootprintCheck::supported,
+                    "Cells with a point within the support distance of the sole.")
+      .def_readonly("centre_supported", &FootprintCheck::centre_supported,
+                    "Whether the sole centre is inside the supported cells' hull.")
+      .def_readonly("points_high", &FootprintCheck::points_high,
+                    "Points over the footprint higher than the bump height above the sole.");
+
+  py::enum_<UpSource>(m, "UpSource", "How the up of a run was found.")
+      .value("given", UpSource::kGiven)
+      .value("viewpoint", UpSource::kViewpoint)
+      .value("surfaces", UpSource::kSurfaces)
+      .value("default", UpSource::kDefault);
+  py::class_<UpEstimate>(m, "UpEstimate", "Which way is up, and how it was found (gravity.h).")
+      .def_readonly("up_W", &UpEstimate::up_W, "Unit up in the cloud frame.")
+      .def_readonly("source", &UpEstimate::source)
+      .def_readonly("group_area_m2", &UpEstimate::group_area_m2,
+                    "The flat area (m^2) of the group that gave up.")
+      .def_readonly("flat_area_m2", &UpEstimate::flat_area_m2, "All flat cells' area (m^2).")
+      .def_readonly("camera_frame", &UpEstimate::camera_frame,
+                    "Whether the cloud was taken as a camera-frame cloud.")
+      .def_readonly("explanation", &UpEstimate::explanation, "One sentence for the user.");
+  m.def(
+      "estimate_up",
+      [](const PointCloud& cloud, const std::optional<Eigen::Vector3d>& viewpoint_W) {
+        return EstimateUp(cloud, viewpoint_W.value_or(cloud.sensor_origin));
+      },
+      py::arg("cloud"), py::arg("viewpoint_W") = py::none(),
+      "Up for a cloud when none is given (C++ gravity.h): +z for a cloud registered in a world "
+      "frame (VIEWPOINT orientation not the identity), else the mean normal of the largest "
+      "group of flat surfaces facing the sensor, among plausible ups. viewpoint_W: where "
+      "normals point to (None: the cloud's sensor origin).");
+
   py::class_<SeedResult>(m, "SeedResult", "One seed's result in the pipeline.")
       .def_readonly("fit", &SeedResult::fit)
       .def_readonly("outcome", &SeedResult::outcome)
@@ -284,9 +343,15 @@ void BindResults(py::module_& m) {
       .def_readonly("score", &SeedResult::score, "The score (footholds only), else None.")
       .def_readonly("map_index", &SeedResult::map_index,
                     "Index into the map's patches when this seed's foothold is in the map; None "
-                    "when it is not a foothold or a better one took its cell.");
+                    "when it is not a foothold or a better one took its cell.")
+      .def_readonly("noise_sigma_m", &SeedResult::noise_sigma_m,
+                    "The sensor's noise sigma(rho) at the seed (m).")
+      .def_readonly("footprint", &SeedResult::footprint,
+                    "The footprint check (footholds only): stable needs no unseen cell, enough "
+                    "support and the centre inside it.");
 
   py::class_<PipelineTimings>(m, "PipelineTimings", "Seconds per pipeline stage.")
+      .def_readonly("up_s", &PipelineTimings::up_s)
       .def_readonly("index_s", &PipelineTimings::index_s)
       .def_readonly("seeds_s", &PipelineTimings::seeds_s)
       .def_readonly("fit_s", &PipelineTimings::fit_s)
@@ -301,6 +366,7 @@ void BindResults(py::module_& m) {
                     "(rad), 'score' and 'score_terms'.")
       .def_readonly("seeds", &PipelineResult::seeds, "One per seed, in seed order (a list).")
       .def_readonly("radius_m", &PipelineResult::radius_m, "The neighborhood radius used (m).")
+      .def_readonly("up", &PipelineResult::up, "The up used, and how it was found.")
       .def_readonly("viewpoint_W", &PipelineResult::viewpoint_W,
                     "The viewpoint the normals point to (m, W).")
       .def_readonly("timings", &PipelineResult::timings,

@@ -118,12 +118,8 @@ std::vector<Eigen::Vector3d> PickSeeds(const PointCloud& cloud, const Neighborho
   salient.normal_radius_m = options.salient_normal_radius_m;
   salient.gravity = -up_W;
   salient.max_seeds = options.seed_count;
-  salient.max_candidates = std::max<std::size_t>(salient.max_candidates, 50 * options.seed_count);
   salient.random_seed = options.random_seed;
-  for (const std::size_t i : SalientSeeds(cloud, index, salient)) {
-    seeds_W.push_back(cloud.points[i].cast<double>());
-  }
-  return seeds_W;
+  return SalientCellSeeds(cloud, salient, viewpoint_W);
 }
 
 // Whether the origin lies in the convex hull of `points`: unless every point lies strictly on
@@ -376,6 +372,18 @@ PipelineResult RunPipeline(const PointCloud& cloud, const Foot& foot,
       // So does the curvature that counts as zero: one that bends the surface by less than the
       // noise over the patch (k r^2 / 2 <= sigma) cannot be told from a plane, and quantization
       // stripes of a depth camera would otherwise curve far floor.
+      // And the coverage cells: a depth camera's quantization puts its points on stripes about
+      // 2 sigma apart in depth, so 2 sigma / |u . d| apart on ground seen along the unit ray d
+      // (a lidar's rings spread the same way with range), and cells narrower than that would
+      // call the gaps between stripes holes. Cells are widened to it when it is wider than the
+      // default cells (about 0.28 r: 50 cells over the bounding box of a disc of radius r).
+      const Eigen::Vector3d ray_W = seeds_W[s] - viewpoint_W;
+      const double across =
+          std::max(std::abs(ray_W.dot(up_W)) / std::max(ray_W.norm(), 1e-12), 0.1);
+      const double stripe_m = 2.0 * seed.noise_sigma_m / across;
+      if (options.fit.coverage.cell_size_m == 0.0 && stripe_m > 0.283 * radius_m) {
+        at_seed.fit.coverage.cell_size_m = stripe_m;
+      }
       at_seed.fit.curvature_tolerance = std::max(options.fit.curvature_tolerance,
                                                  2.0 * seed.noise_sigma_m / (radius_m * radius_m));
       seed.fit = FitAtSeed(cloud, index, seeds_W[s], at_seed);

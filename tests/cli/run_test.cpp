@@ -111,11 +111,11 @@ TEST_F(RunCli, FlagsOverrideTheConfig) {
   EXPECT_EQ(a["seeds"], 12);
   const test::CommandResult overridden =
       Cli("run " + Path("scene.pcd") + " --config " + Path("config.yaml") +
-          " --foot rect:0.2x0.1 --seeds 5 --up 0,0,2 --radius 0.13 --quiet");
+          " --foot rect:0.2x0.1 --seeds 20 --up 0,0,2 --radius 0.13 --quiet");
   ASSERT_EQ(overridden.exit_code, 0) << overridden.err;
   const nlohmann::json b = nlohmann::json::parse(overridden.out);
   EXPECT_EQ(b["foot"], "rect:0.2x0.1");
-  EXPECT_EQ(b["seeds"], 5);
+  EXPECT_EQ(b["seeds"], 20);
   EXPECT_EQ(b["radius"], 0.13);
   EXPECT_EQ(b["up"], nlohmann::json({0.0, 0.0, 1.0}));
   // Given seeds.

@@ -24,8 +24,10 @@ STAIR = "0000_cloud.pcd"
 # Every field of PipelineOptions (the nested fit and score are compared on their own).
 OPTION_FIELDS = ["seed_count", "seed_method", "spread_candidates", "salient_normal_radius_m",
                  "random_seed", "radius_m", "viewpoint_W", "up_W", "max_slope_deg", "heading_W",
-                 "contact_tolerance_m", "residual_threshold_m", "residual_reach_m", "cell_size_m",
-                 "threads"]
+                 "contact_tolerance_m", "residual_threshold_m", "residual_reach_m",
+                 "noise_floor_m", "noise_quadratic_per_m", "residual_sigmas", "risk_sigmas",
+                 "footprint_cell_m", "min_support_share", "support_sigmas", "bump_sigmas",
+                 "max_bump_points", "cell_size_m", "threads"]
 FIT_FIELDS = ["surface", "curvature_tolerance", "curvature_significance", "constrain_apex",
               "non_paraboloid_factor", "robust_loss", "robust_scale_m", "max_points",
               "drop_non_finite", "coincident_tolerance_m", "collinear_tolerance",
@@ -75,14 +77,14 @@ def test_steps_match_foothold_run(real_data, cli, tmp_path):
     # The same map file, byte for byte: every patch, contact and score printed the same.
     assert result.to_json_text(foot) == cli_text
     assert result.to_json(foot) == json.loads(cli_text)
-    # 28 footholds, one per cell, when this test was written: the floor and block tops.
-    assert len(result.map.patches) == 28
+    # 104 footholds, one per cell, with the ground seeds: the floor and block tops.
+    assert len(result.map.patches) == 104
     outcomes = json.loads(cli_text)["outcomes"]
-    assert outcomes["foothold"] == 28 and outcomes["outranked"] == 0
+    assert outcomes["foothold"] == 104 and outcomes["outranked"] == 0
     assert sum(v for k, v in outcomes.items() if k != "outranked") == 200 == len(result.seeds)
     # The seed results agree with the map: each foothold's score is its map record's score.
     in_map = [s for s in result.seeds if s.map_index is not None]
-    assert len(in_map) == 28
+    assert len(in_map) == 104
     for seed in in_map:
         assert seed.outcome == foothold.SeedOutcome.foothold
         record = result.map.patches[seed.map_index]
@@ -110,10 +112,10 @@ def test_organized_stair_with_a_config_matches_foothold_run(real_data, cli, tmp_
     cloud = foothold.read_cloud(path)
     result = foothold.run_pipeline(cloud, foot, loaded.options)
     assert result.to_json_text(foot) == cli_text
-    # 16 footholds, 15 in the map (one outranked in its cell), when this test was written.
+    # 30 footholds, 28 in the map (two outranked in their cells), with the ground seeds.
     outcomes = json.loads(cli_text)["outcomes"]
-    assert (outcomes["foothold"], outcomes["outranked"]) == (16, 1)
-    assert len(result.map.patches) == 15
+    assert (outcomes["foothold"], outcomes["outranked"]) == (30, 2)
+    assert len(result.map.patches) == 28
     # The organized (H, W, 3) array of the same points is the same cloud but for the viewpoint,
     # which this file puts at the origin, as an array's cloud has it.
     grid = foothold.run_pipeline(cloud.points_grid, foot, loaded.options)
@@ -165,7 +167,7 @@ def test_an_array_is_the_cloud_of_its_points():
     # The (H, W, 3) grid is an organized cloud of the same points, in the same order.
     grid = foothold.run_pipeline(points, foot, options)
     assert grid.to_json(foot) == expected.to_json(foot)
-    assert len(expected.map.patches) == 5
+    assert len(expected.map.patches) == 4
 
 
 def test_a_level_floor_gives_perfect_footholds():
@@ -261,7 +263,8 @@ def test_map_files_round_trip(tmp_path):
     assert read.foot == as_json["foot"] == "rect:0.2x0.1"
     assert read.map.to_json()["patches"] == as_json["patches"] == result.map.to_json()["patches"]
     assert read.map.cell_size_m == result.map.cell_size_m
-    assert read.extra == {k: as_json[k] for k in ("radius", "viewpoint", "seeds", "outcomes")}
+    assert read.extra == {k: as_json[k] for k in ("radius", "viewpoint", "seeds", "outcomes",
+                                                      "rejections")}
     from_dict = foothold.MapFile.from_json(as_json)
     assert from_dict.map.to_json() == read.map.to_json()
     # A map file is a patch file: the patch reader takes it too.

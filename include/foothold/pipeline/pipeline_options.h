@@ -28,7 +28,9 @@ enum class SeedMethod {
   /// Farthest-point sampling (SpreadSeeds, seeds.h) over at most
   /// PipelineOptions::spread_candidates valid points taken at a regular stride.
   kSpread,
-  /// Salient seeds (SalientSeeds, seeds.h: ICRA 2014's DoN and DoNG tests, gravity = -up).
+  /// Salient seeds (SalientCellSeeds, seeds.h: ICRA 2014's DoN and DoNG tests on surface
+  /// cells of the salient normal radius and half of it, gravity = -up), spread by farthest-point
+  /// sampling.
   kSalient,
 };
 
