@@ -64,11 +64,13 @@ noise_floor_m: auto           # auto: 0.002 for depth cameras (image-window clou
 noise_quadratic_per_m: auto   # auto: 1.5e-3 for depth cameras, else 0
 residual_sigmas: 3            # residual test: rms <= max(fit.max_residual_m, this x sigma)
 risk_sigmas: 2                # risky: positive residual > max(residual_threshold_m, this x sigma)
-footprint_cell_m: 0.05        # footprint cells: an unseen one makes a foothold unstable
+footprint_cell_m: 0.025       # footprint cells (doubled to the stripe spacing 2 sigma / |n.d|):
+                              # an unseen one makes a foothold unstable
 min_support_share: 0.5        # stable: this share of the cells within support of the sole...
 support_sigmas: 3             # ...(max(1 cm, this x sigma)), the centre inside their hull,
 bump_sigmas: 4                # and fewer than max_bump_points points higher than max(1 cm,
 max_bump_points: 5            # this x sigma) above the sole
+stable_residual_sigmas: 1.5   # stable: fit rms <= max(fit.max_residual_m, this x sigma)
 
 # Score (docs/pipeline.md) and map
 score:

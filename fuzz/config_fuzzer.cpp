@@ -119,6 +119,7 @@ std::string FormatConfig(const foothold::PipelineConfig& config) {
   y += "support_sigmas: " + Number(o.support_sigmas) + "\n";
   y += "bump_sigmas: " + Number(o.bump_sigmas) + "\n";
   y += "max_bump_points: " + std::to_string(o.max_bump_points) + "\n";
+  y += "stable_residual_sigmas: " + Number(o.stable_residual_sigmas) + "\n";
   y += "score:\n";
   y += "  positive_residual_scale_m: " + Number(o.score.positive_residual_scale_m) + "\n";
   y += "  margin_scale_m: " + Number(o.score.margin_scale_m) + "\n";
@@ -193,6 +194,7 @@ bool Same(const foothold::PipelineConfig& a, const foothold::PipelineConfig& b) 
          Same(x.min_support_share, y.min_support_share) &&
          Same(x.support_sigmas, y.support_sigmas) && Same(x.bump_sigmas, y.bump_sigmas) &&
          x.max_bump_points == y.max_bump_points &&
+         Same(x.stable_residual_sigmas, y.stable_residual_sigmas) &&
          Same(x.score.positive_residual_scale_m, y.score.positive_residual_scale_m) &&
          Same(x.score.margin_scale_m, y.score.margin_scale_m) &&
          Same(x.score.unstable_factor, y.score.unstable_factor) &&

@@ -590,6 +590,7 @@ class PipelineOptions:
     support_sigmas: float
     bump_sigmas: float
     max_bump_points: int
+    stable_residual_sigmas: float
     score: ScoreOptions
     cell_size_m: float
     threads: int

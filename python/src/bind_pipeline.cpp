@@ -156,8 +156,9 @@ void BindOptions(py::module_& m) {
       .def_readwrite("risk_sigmas", &PipelineOptions::risk_sigmas,
                      "Risky: positive residual > max(residual_threshold_m, this x sigma), > 0 "
                      "(2).")
-      .def_readwrite("footprint_cell_m", &PipelineOptions::footprint_cell_m,
-                     "The footprint check's cells (m), > 0 (0.05).")
+      .def_readwrite(
+          "footprint_cell_m", &PipelineOptions::footprint_cell_m,
+          "The footprint check's smallest cells (m), > 0 (0.025; doubled to the stripe spacing).")
       .def_readwrite("min_support_share", &PipelineOptions::min_support_share,
                      "A stable foothold's least share of supported footprint cells, in [0, 1] "
                      "(0.5).")
@@ -167,6 +168,9 @@ void BindOptions(py::module_& m) {
                      "A bump: a point more than max(1 cm, this x sigma) above the sole, > 0 (4).")
       .def_readwrite("max_bump_points", &PipelineOptions::max_bump_points,
                      "A stable foothold has fewer bump points than this, >= 1 (5).")
+      .def_readwrite("stable_residual_sigmas", &PipelineOptions::stable_residual_sigmas,
+                     "A stable foothold's fit rms is at most max(fit.max_residual_m, this x "
+                     "sigma), > 0 (1.5).")
       .def_readwrite("score", &PipelineOptions::score)
       .def_readwrite("cell_size_m", &PipelineOptions::cell_size_m,
                      "Side of the map's ground cells (m), >= 0; 0: the neighborhood radius.")

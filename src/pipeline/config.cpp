@@ -293,6 +293,10 @@ PipelineConfig ParsePipelineConfig(std::string_view text, std::string_view sourc
         [&](const YAML::Node& n, const std::string& k) { o.support_sigmas = r.Number(n, k); }},
        {"bump_sigmas",
         [&](const YAML::Node& n, const std::string& k) { o.bump_sigmas = r.Number(n, k); }},
+       {"stable_residual_sigmas",
+        [&](const YAML::Node& n, const std::string& k) {
+          o.stable_residual_sigmas = r.Number(n, k);
+        }},
        {"max_bump_points",
         [&](const YAML::Node& n, const std::string& k) {
           o.max_bump_points = r.Integer<std::size_t>(n, k);

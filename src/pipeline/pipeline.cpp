@@ -148,7 +148,9 @@ struct FootprintGrid {
   int nx = 1, ny = 1;
   std::vector<std::uint8_t> inside;
 
-  FootprintGrid(const Foot& foot, double cell_m) {
+  double cell_m;
+
+  FootprintGrid(const Foot& foot, double cell) : cell_m(cell) {
     lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
     Eigen::Vector2d hi = -lo;
     for (const Eigen::Vector2d& p : foot.FootprintOutline()) {
@@ -216,8 +218,9 @@ FootprintCheck CheckFootprint(const Foot& foot, const FootprintGrid& grid, const
 
 // Stage 4 for one seed: slope, contact, positive residual, footprint and score.
 void AnalyzeSeed(const PointCloud& cloud, const NeighborhoodIndex& index, const Foot& foot,
-                 const FootprintGrid& grid, const PipelineOptions& options,
-                 const Eigen::Vector3d& up_W, double reach_ball_m, SeedResult* out) {
+                 const std::vector<FootprintGrid>& grids, const PipelineOptions& options,
+                 const Eigen::Vector3d& up_W, const Eigen::Vector3d& viewpoint_W,
+                 double reach_ball_m, SeedResult* out) {
   const PatchFit& fit = out->fit.fit;
   if (!fit.patch.has_value()) {
     out->outcome = SeedOutcome::kNoPatch;
@@ -251,13 +254,27 @@ void AnalyzeSeed(const PointCloud& cloud, const NeighborhoodIndex& index, const 
   index.Radius(contact.X_WS.t(), reach_ball_m, &near);
   contact.residual =
       ComputePositiveResidual(foot, contact.X_WS, cloud.points, near, query.residual_threshold_m);
-  out->footprint = CheckFootprint(foot, grid, contact.X_WS, cloud, near, options.residual_reach_m,
-                                  std::max(0.01, options.support_sigmas * out->noise_sigma_m),
-                                  std::max(0.01, options.bump_sigmas * out->noise_sigma_m));
+  // The footprint cells follow the sampling as the coverage cells do: the finest grid whose
+  // cells are at least the stripe spacing 2 sigma / |n . d| (n the sole normal, d the unit ray
+  // to the sole), so that stripes of a far depth image are not unseen ground.
+  const Eigen::Vector3d ray_W = (contact.X_WS.t() - viewpoint_W).normalized();
+  const double stripe_m =
+      2.0 * out->noise_sigma_m / std::max(std::abs(ray_W.dot(contact.X_WS.R().col(2))), 0.1);
+  std::size_t g = 0;
+  while (g + 1 < grids.size() && grids[g].cell_m < stripe_m) ++g;
+  out->footprint =
+      CheckFootprint(foot, grids[g], contact.X_WS, cloud, near, options.residual_reach_m,
+                     std::max(0.01, options.support_sigmas * out->noise_sigma_m),
+                     std::max(0.01, options.bump_sigmas * out->noise_sigma_m));
   const FootprintCheck& f = out->footprint;
   // Something under the sole (a risky positive residual) or ground the sensor did not see or
   // that does not hold the sole: not a foothold to trust.
-  contact.stable = contact.stable && !contact.residual->risky &&
+  // And a patch that fits the points worse than their noise explains hides something (a rock's
+  // flank, an edge) that a single surface does not hold.
+  const bool fits_to_noise =
+      fit.rms_distance_m <=
+      std::max(options.fit.max_residual_m, options.stable_residual_sigmas * out->noise_sigma_m);
+  contact.stable = contact.stable && fits_to_noise && !contact.residual->risky &&
                    f.points_high < options.max_bump_points && f.unseen == 0 && f.centre_supported &&
                    static_cast<double>(f.supported) >= options.min_support_share * f.cells;
   out->score = ScoreFoothold(contact.residual->rms_m, contact.stable, contact.support.margin_m,
@@ -393,11 +410,14 @@ PipelineResult RunPipeline(const PointCloud& cloud, const Foot& foot,
   stage.Stop(&result.timings.fit_s, &result.cpu_timings.fit_s);
 
   const double reach_ball_m = std::hypot(foot.FootprintRadius(), options.residual_reach_m);
-  const FootprintGrid grid(foot, options.footprint_cell_m);
+  // Grids of footprint_cell_m doubled up to 4 times (AnalyzeSeed picks one per seed).
+  std::vector<FootprintGrid> grids;
+  for (int k = 0; k < 5; ++k) grids.emplace_back(foot, options.footprint_cell_m * (1 << k));
   {
     ProgressReporter report(progress, "contact", seeds_W.size());
     internal::ParallelFor(seeds_W.size(), options.threads, [&](std::size_t s) {
-      AnalyzeSeed(cloud, index, foot, grid, options, up_W, reach_ball_m, &result.seeds[s]);
+      AnalyzeSeed(cloud, index, foot, grids, options, up_W, viewpoint_W, reach_ball_m,
+                  &result.seeds[s]);
       report.Step();
     });
   }

@@ -88,6 +88,8 @@ void PipelineOptions::Validate() const {
   RequireValue(std::isfinite(bump_sigmas) && bump_sigmas > 0.0, "bump_sigmas", bump_sigmas,
                "must be finite and > 0");
   RequireValue(max_bump_points >= 1, "max_bump_points", max_bump_points, "must be >= 1");
+  RequireValue(std::isfinite(stable_residual_sigmas) && stable_residual_sigmas > 0.0,
+               "stable_residual_sigmas", stable_residual_sigmas, "must be finite and > 0");
   score.Validate();
   RequireValue(std::isfinite(cell_size_m) && cell_size_m >= 0.0, "cell_size_m", cell_size_m,
                "must be a finite length >= 0 (m; 0: the neighborhood radius)");

@@ -6,6 +6,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <iostream>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -143,10 +144,33 @@ TEST(PointCloudPcl, PipelineOnAPclCloudIsThePipelineOnItsCloud) {
   // The viewpoint came from sensor_origin_; every foothold is on the floor.
   EXPECT_EQ(actual.viewpoint_W, Eigen::Vector3d(0.5, 0.25, 2.0));
   ASSERT_FALSE(actual.map.patches().empty());
-  for (const MapPatch& patch : actual.map.patches()) {
-    EXPECT_NEAR(patch.p_W.z(), 0.0, 1e-6);
-    EXPECT_GT(patch.score, 0.99);
+  for (const MapPatch& patch : actual.map.patches()) EXPECT_NEAR(patch.p_W.z(), 0.0, 1e-6);
+  // A sole over the floor's hole (x 0.30-0.39, y 0.20-0.25, no returns) is over unseen ground,
+  // so not stable; every other foothold is a stable full-sole contact with a top score.
+  int over_hole = 0, on_floor = 0;
+  for (const SeedResult& seed : actual.seeds) {
+    if (!seed.map_index.has_value()) continue;
+    const Contact& contact = *seed.contact->contact;
+    bool overlaps = false;
+    for (double u = -0.1; u <= 0.1; u += 0.005) {
+      for (double v = -0.05; v <= 0.05; v += 0.005) {
+        const Eigen::Vector3d q = contact.X_WS.ToWorld(Eigen::Vector3d(u, v, 0.0));
+        overlaps = overlaps || (q.x() > 0.305 && q.x() < 0.385 && q.y() > 0.205 && q.y() < 0.245);
+      }
+    }
+    const double score = actual.map.patches()[*seed.map_index].score;
+    if (overlaps) {
+      ++over_hole;
+      EXPECT_GT(seed.footprint.unseen, 0u);
+      EXPECT_FALSE(contact.stable);
+    } else if (seed.footprint.unseen == 0) {
+      ++on_floor;
+      EXPECT_TRUE(contact.stable);
+      EXPECT_GT(score, 0.99);
+    }
   }
+  EXPECT_GT(on_floor, 0);
+  std::cout << on_floor << " footholds on the floor, " << over_hole << " over the hole\n";
   // Seeds given as PCL indices.
   options.seed_points_W = GatherPoints(cloud_pcl, pcl::Indices{0, 2000, 4940});
   const PipelineResult seeded = RunPipeline(cloud_pcl, *foot, options);

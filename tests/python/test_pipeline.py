@@ -27,7 +27,7 @@ OPTION_FIELDS = ["seed_count", "seed_method", "spread_candidates", "salient_norm
                  "contact_tolerance_m", "residual_threshold_m", "residual_reach_m",
                  "noise_floor_m", "noise_quadratic_per_m", "residual_sigmas", "risk_sigmas",
                  "footprint_cell_m", "min_support_share", "support_sigmas", "bump_sigmas",
-                 "max_bump_points", "cell_size_m", "threads"]
+                 "max_bump_points", "stable_residual_sigmas", "cell_size_m", "threads"]
 FIT_FIELDS = ["surface", "curvature_tolerance", "curvature_significance", "constrain_apex",
               "non_paraboloid_factor", "robust_loss", "robust_scale_m", "max_points",
               "drop_non_finite", "coincident_tolerance_m", "collinear_tolerance",

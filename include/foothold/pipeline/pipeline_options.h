@@ -125,10 +125,12 @@ struct PipelineOptions {
   /// the RMS height of sensor noise above a sole is about sigma, so a risky sole has something
   /// under it, > 0.
   double risk_sigmas = 2.0;
-  /// The sole's footprint is checked in cells of about this side (m), > 0: a cell with no cloud
-  /// point within residual_reach_m of the sole is unseen ground, and a foothold over unseen
-  /// ground is not stable (SeedResult::footprint).
-  double footprint_cell_m = 0.05;
+  /// The sole's footprint is checked in cells of about this side (m), > 0, doubled (up to 16
+  /// times) while it is below the sampling's stripe spacing 2 sigma(rho) / |n . d| at the sole
+  /// (n its normal, d the unit ray to it): a cell with no cloud point within residual_reach_m of
+  /// the sole is unseen ground, and a foothold over unseen ground is not stable
+  /// (SeedResult::footprint).
+  double footprint_cell_m = 0.025;
   /// A stable foothold needs at least this share of its footprint cells supported (a point
   /// within support_sigmas sigma(rho), at least 1 cm, of the sole), in [0, 1], and the sole
   /// centre inside the hull of the supported cells.
@@ -138,6 +140,10 @@ struct PipelineOptions {
   /// sigma(rho)) above its sole (Gaussian noise passes 4 sigma once in 30 000 points), >= 1.
   double bump_sigmas = 4.0;
   std::size_t max_bump_points = 5;
+  /// A stable foothold's patch fits its points to the noise: RMS distance at most
+  /// max(fit.max_residual_m, stable_residual_sigmas sigma(rho)), > 0; worse, the points hold
+  /// something a single surface does not (a rock's flank, an edge).
+  double stable_residual_sigmas = 1.5;
 
   // ---- Score and map ----
 
