@@ -3,11 +3,15 @@
 # the rough-terrain scene through a simulated 640x480 depth camera, then runs the whole pipeline
 # on it for a 20 x 10 cm sole: 200 seeds, fitted patches, contacts with positive residuals,
 # scores and the patch map, with an HTML view and a PNG picture of it. Outputs go to out/demo/.
+# It installs only what the library and CLI need (scripts/setup.sh --demo) and builds only them,
+# in a folder of their own (build-demo: no tests, benchmarks or Python module, whose
+# dependencies it does not install; build/ stays the full build of scripts/test.sh).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-"$root/scripts/setup.sh"
-"$root/scripts/build.sh" "$root/build" >/dev/null
-cli="$root/build/foothold"
+"$root/scripts/setup.sh" --demo
+"$root/scripts/build.sh" "$root/build-demo" -DFOOTHOLD_BUILD_TESTS=OFF \
+  -DFOOTHOLD_BUILD_BENCHMARKS=OFF -DFOOTHOLD_BUILD_PYTHON=OFF -DFOOTHOLD_BUILD_CLI=ON >/dev/null
+cli="$root/build-demo/foothold"
 out="$root/out/demo"
 mkdir -p "$out"
 

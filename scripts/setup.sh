@@ -1,25 +1,50 @@
 #!/usr/bin/env bash
-# Installs every dependency of foothold from Debian 12 packages, and three.js (for the HTML viewer)
-# from npm into build/npm. Idempotent and quiet: it only calls apt-get or npm when something is
-# missing. Run as root (or with sudo available).
+# Installs foothold's dependencies from Debian 12 packages, and three.js (for the HTML viewer)
+# from npm into build/npm: scripts/setup.sh [--all | --demo]
+#   --all (the default)  everything: what the library and CLI need, plus the tests, benchmarks,
+#                        fuzzers, sanitizers, the Python module and the viewer's browser test
+#                        (scripts/test.sh);
+#   --demo               only what the library and CLI need, and python3 for the demo's summary
+#                        (scripts/demo.sh).
+# Idempotent and quiet: it only calls apt-get or npm when something is missing. Run as root (or
+# with sudo available).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+mode=${1:---all}
 
 packages=(
   # build
-  cmake ninja-build g++ clang clang-format pkg-config
+  cmake ninja-build g++ pkg-config
   # library
   libeigen3-dev libnanoflann-dev nlohmann-json3-dev libpng-dev zlib1g-dev libyaml-cpp-dev
   # CLI
   libcli11-dev
-  # tests and benchmarks (PCL, Ceres and NLopt are peers to compare against, not dependencies)
-  libgtest-dev libgmock-dev libbenchmark-dev libpcl-dev libceres-dev libnlopt-cxx-dev
-  libclang-rt-14-dev
-  # Python module
-  python3-dev python3-numpy python3-pytest pybind11-dev
-  # HTML viewer: its end-to-end test screenshots pages with headless Chromium
-  chromium
 )
+case "$mode" in
+  --demo)
+    packages+=(
+      # the demo's summary of the map it wrote
+      python3
+    )
+    ;;
+  --all)
+    packages+=(
+      # formatting, fuzzing (libFuzzer) and the sanitizer builds
+      clang clang-format libclang-rt-14-dev
+      # tests and benchmarks (PCL, Ceres and NLopt are peers to compare against, not
+      # dependencies)
+      libgtest-dev libgmock-dev libbenchmark-dev libpcl-dev libceres-dev libnlopt-cxx-dev
+      # Python module
+      python3-dev python3-numpy python3-pytest pybind11-dev
+      # HTML viewer: its end-to-end test screenshots pages with headless Chromium
+      chromium
+    )
+    ;;
+  *)
+    echo "usage: scripts/setup.sh [--all | --demo]" >&2
+    exit 2
+    ;;
+esac
 # npm installs three.js for the viewer (below); a Node.js from elsewhere may already bring it.
 command -v npm >/dev/null || packages+=(npm)
 
