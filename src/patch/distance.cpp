@@ -10,6 +10,7 @@
 
 #include "common/lanes.h"
 #include "foothold/common/error.h"
+#include "patch/curvature_rule.h"
 
 namespace foothold {
 namespace {
@@ -658,49 +659,6 @@ std::string VectorText(const Eigen::Vector3d& v) {
          internal::ToText(v.z()) + "]";
 }
 
-// The curvature rules of Patch (patch.h), for the free functions that take k directly.
-void RequireCurvatures(SurfaceType s, const Eigen::Vector2d& k) {
-  RequireValue(std::isfinite(k.x()), "k[0]", k.x(), "must be finite (1/m)");
-  RequireValue(std::isfinite(k.y()), "k[1]", k.y(), "must be finite (1/m)");
-  const double kx = k.x();
-  const double ky = k.y();
-  bool ok = true;
-  std::string_view rule;
-  switch (s) {
-    case SurfaceType::kPlane:
-      ok = kx == 0.0 && ky == 0.0;
-      rule = "a plane has k = [0, 0]";
-      break;
-    case SurfaceType::kEllipticParaboloid:
-      ok = kx * ky > 0.0 && kx != ky;
-      rule = "an elliptic paraboloid has kx, ky of the same sign and kx != ky";
-      break;
-    case SurfaceType::kHyperbolicParaboloid:
-      ok = kx * ky < 0.0;
-      rule = "a hyperbolic paraboloid has kx, ky nonzero of opposite signs";
-      break;
-    case SurfaceType::kCylindricParaboloid:
-      ok = (kx == 0.0) != (ky == 0.0);
-      rule = "a cylindric paraboloid has exactly one zero curvature";
-      break;
-    case SurfaceType::kCircularParaboloid:
-      ok = kx == ky && kx != 0.0;
-      rule = "a circular paraboloid has kx = ky != 0";
-      break;
-    case SurfaceType::kSphere:
-      ok = kx == ky && kx != 0.0;
-      rule = "a sphere has k = (k, k), k != 0";
-      break;
-    case SurfaceType::kCylinder:
-      ok = kx == 0.0 && ky != 0.0;
-      rule = "a cylinder has k = (0, k), k != 0 (across its axis, local y)";
-      break;
-  }
-  if (!ok) {
-    ThrowInvalid("k", "[" + internal::ToText(kx) + ", " + internal::ToText(ky) + "]", rule);
-  }
-}
-
 inline void RequireFinitePoint(const Eigen::Vector3d& q, std::string_view field) {
   if (!q.allFinite()) ThrowInvalid(field, VectorText(q), "must be finite (m)");
 }
@@ -826,7 +784,7 @@ void Signed(const Patch& patch, std::span<const Point> q_W, std::span<double> ou
 
 ClosestPoint ClosestPointOnSurface(SurfaceType surface, const Eigen::Vector2d& k,
                                    const Eigen::Vector3d& q_L) {
-  RequireCurvatures(surface, k);
+  internal::RequireCurvatures(surface, k);
   RequireFinitePoint(q_L, "q_L");
   return ToPublic(Closest(surface, k, q_L));
 }

@@ -6,47 +6,10 @@
 #include <string>
 
 #include "foothold/common/error.h"
+#include "patch/curvature_rule.h"
 
 namespace foothold {
 namespace {
-
-std::string KText(const Eigen::Vector2d& k) {
-  return "[" + internal::ToText(k.x()) + ", " + internal::ToText(k.y()) + "]";
-}
-
-void RequireCurvatures(SurfaceType s, const Eigen::Vector2d& k) {
-  const double kx = k.x();
-  const double ky = k.y();
-  const std::string v = KText(k);
-  switch (s) {
-    case SurfaceType::kPlane:
-      RequireValue(kx == 0.0 && ky == 0.0, "k", v, "a plane has k = [0, 0]");
-      return;
-    case SurfaceType::kEllipticParaboloid:
-      // Signs compared directly: kx * ky would underflow to 0 for tiny curvatures.
-      RequireValue(kx != 0.0 && ky != 0.0 && (kx > 0.0) == (ky > 0.0) && kx != ky, "k", v,
-                   "an elliptic paraboloid has kx, ky of the same sign and kx != ky");
-      return;
-    case SurfaceType::kHyperbolicParaboloid:
-      RequireValue(kx != 0.0 && ky != 0.0 && (kx > 0.0) != (ky > 0.0), "k", v,
-                   "a hyperbolic paraboloid has kx, ky nonzero of opposite signs");
-      return;
-    case SurfaceType::kCylindricParaboloid:
-      RequireValue((kx == 0.0) != (ky == 0.0), "k", v,
-                   "a cylindric paraboloid has exactly one zero curvature");
-      return;
-    case SurfaceType::kCircularParaboloid:
-      RequireValue(kx == ky && kx != 0.0, "k", v, "a circular paraboloid has kx = ky != 0");
-      return;
-    case SurfaceType::kSphere:
-      RequireValue(kx == ky && kx != 0.0, "k", v, "a sphere has one curvature k != 0");
-      return;
-    case SurfaceType::kCylinder:
-      RequireValue(kx == 0.0 && ky != 0.0, "k", v,
-                   "a cylinder has one curvature k != 0 (across its axis, local y)");
-      return;
-  }
-}
 
 // 1 - k^2 s, where s is the squared radial distance, or NaN outside the surface's domain. A
 // point within rounding of the rim (|k| |u| = 1, reached when |k| d = 1) is put on the rim:
@@ -117,9 +80,7 @@ bool IsAllowedBoundary(SurfaceType surface, BoundaryType boundary) {
 Patch::Patch(SurfaceType surface, const Eigen::Vector2d& k, const Boundary& boundary,
              const Pose& X_WL)
     : surface_(surface), k_(k), boundary_(boundary), X_WL_(X_WL) {
-  RequireValue(std::isfinite(k.x()), "k[0]", k.x(), "must be finite (1/m)");
-  RequireValue(std::isfinite(k.y()), "k[1]", k.y(), "must be finite (1/m)");
-  RequireCurvatures(surface, k);
+  internal::RequireCurvatures(surface, k);
   if (!IsAllowedBoundary(surface, boundary.type())) {
     ThrowInvalid("boundary", std::string(ToString(boundary.type())),
                  "a " + std::string(ToString(surface)) + " patch cannot have this boundary");
