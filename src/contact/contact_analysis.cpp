@@ -59,6 +59,20 @@ void ValidateQuery(const ContactQuery& q) {
 
 }  // namespace
 
+std::string_view ToString(ContactRejection rejection) {
+  switch (rejection) {
+    case ContactRejection::kNone:
+      return "none";
+    case ContactRejection::kNotContained:
+      return "not_contained";
+    case ContactRejection::kYawOutside:
+      return "yaw_outside";
+    case ContactRejection::kNotRepresentable:
+      return "not_representable";
+  }
+  return "unknown";
+}
+
 Pose ContactPose(const Patch& patch, double yaw_rad, const Eigen::Vector2d& offset_L,
                  double delta_m) {
   const Pose& X_WL = patch.pose();
@@ -105,6 +119,7 @@ ContactAnalysis AnalyzeContact(const Patch& patch, const Foot& foot, const Conta
   out.yaw_intervals = foot.YawIntervals(patch.boundary(), query.offset_L);
   out.contained = !out.yaw_intervals.empty();
   if (!out.contained) {
+    out.rejection = ContactRejection::kNotContained;
     out.reason = "foot " + foot.Description() + " does not fit inside the " +
                  std::string(ToString(patch.boundary().type())) + " boundary at offset " +
                  Text(query.offset_L) + " at any yaw";
@@ -114,6 +129,7 @@ ContactAnalysis AnalyzeContact(const Patch& patch, const Foot& foot, const Conta
   if (query.yaw_rad) {
     yaw = WrapYaw(*query.yaw_rad);
     if (!InIntervals(out.yaw_intervals, yaw)) {
+      out.rejection = ContactRejection::kYawOutside;
       out.reason =
           "yaw " + internal::ToText(*query.yaw_rad) + " is outside the valid yaw intervals";
       return out;
@@ -144,6 +160,7 @@ ContactAnalysis AnalyzeContact(const Patch& patch, const Foot& foot, const Conta
         finite && p.allFinite() && c.points_W.back().allFinite() && points_S.back().allFinite();
   }
   if (!finite) {  // found by fuzz/contact_fuzzer.cpp
+    out.rejection = ContactRejection::kNotRepresentable;
     out.reason = "the contact of foot " + foot.Description() + " at offset " +
                  Text(query.offset_L) +
                  " is not representable in double precision (lift, contact points or pose not "

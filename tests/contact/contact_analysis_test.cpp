@@ -33,6 +33,7 @@ TEST(ContactAnalysis, PlaneGivesAStableSurfaceContactPosedInTheWorld) {
   const ContactAnalysis a = AnalyzeContact(plane, foot, q);
   ASSERT_TRUE(a.contained);
   ASSERT_TRUE(a.contact.has_value()) << a.reason;
+  EXPECT_EQ(a.rejection, ContactRejection::kNone);
   EXPECT_TRUE(a.reason.empty());
   const Contact& c = *a.contact;
   EXPECT_EQ(c.yaw_rad, 0.7);
@@ -87,6 +88,7 @@ TEST(ContactAnalysis, YawOutsideTheIntervalsAndFeetThatDoNotFit) {
   ContactAnalysis a = AnalyzeContact(p, foot, q);
   EXPECT_TRUE(a.contained);
   EXPECT_FALSE(a.contact.has_value());
+  EXPECT_EQ(a.rejection, ContactRejection::kYawOutside);
   EXPECT_NE(a.reason.find("is outside the valid yaw intervals"), std::string::npos) << a.reason;
   EXPECT_NE(a.reason.find("yaw 1.57"), std::string::npos) << a.reason;
   // Without a requested yaw, a heading along y gives the nearest valid yaw.
@@ -94,6 +96,8 @@ TEST(ContactAnalysis, YawOutsideTheIntervalsAndFeetThatDoNotFit) {
   q.heading_W = Eigen::Vector3d(0, 1, 0);
   a = AnalyzeContact(p, foot, q);
   ASSERT_TRUE(a.contact.has_value());
+  EXPECT_EQ(a.rejection, ContactRejection::kNone);
+  EXPECT_TRUE(a.reason.empty());
   EXPECT_EQ(a.contact->yaw_rad, NearestValidYaw(a.yaw_intervals, M_PI / 2));
   EXPECT_NE(a.contact->yaw_rad, M_PI / 2);
   // Too big: contained is false at every yaw.
@@ -102,11 +106,13 @@ TEST(ContactAnalysis, YawOutsideTheIntervalsAndFeetThatDoNotFit) {
   EXPECT_FALSE(a.contained);
   EXPECT_TRUE(a.yaw_intervals.empty());
   EXPECT_FALSE(a.contact.has_value());
+  EXPECT_EQ(a.rejection, ContactRejection::kNotContained);
   EXPECT_NE(a.reason.find("does not fit inside the ellipse boundary"), std::string::npos)
       << a.reason;
   const SphericalFoot ball(0.08);
   a = AnalyzeContact(p, ball, ContactQuery{});
   EXPECT_FALSE(a.contained);
+  EXPECT_EQ(a.rejection, ContactRejection::kNotContained);
   EXPECT_NE(a.reason.find("sphere:0.08"), std::string::npos) << a.reason;
 }
 
@@ -242,13 +248,22 @@ TEST(ContactAnalysis, ContactsBeyondDoublePrecisionAreAStatus) {
   q.offset_L = {26.114, 0};
   const ContactAnalysis a = AnalyzeContact(steep, SphericalFoot(0.024), q);
   EXPECT_FALSE(a.contact.has_value());
+  EXPECT_EQ(a.rejection, ContactRejection::kNotRepresentable);
   EXPECT_NE(a.reason.find("not representable"), std::string::npos) << a.reason;
   // A sphere of subnormal curvature (radius 1.4e309 m overflows) under a 64 km ball.
   const Patch flat_sphere(SurfaceType::kSphere, {6.9525599177860659e-310, 6.9525599177860659e-310},
                           Boundary::Circle(63990), Pose());
   const ContactAnalysis b = AnalyzeContact(flat_sphere, SphericalFoot(63990), ContactQuery{});
   EXPECT_FALSE(b.contact.has_value());
+  EXPECT_EQ(b.rejection, ContactRejection::kNotRepresentable);
   EXPECT_NE(b.reason.find("not representable"), std::string::npos) << b.reason;
+}
+
+TEST(ContactAnalysis, RejectionsHaveNames) {
+  EXPECT_EQ(ToString(ContactRejection::kNone), "none");
+  EXPECT_EQ(ToString(ContactRejection::kNotContained), "not_contained");
+  EXPECT_EQ(ToString(ContactRejection::kYawOutside), "yaw_outside");
+  EXPECT_EQ(ToString(ContactRejection::kNotRepresentable), "not_representable");
 }
 
 // Found by fuzz/contact_fuzzer.cpp: a 16 km wide sole yawed across a full half-cylinder of

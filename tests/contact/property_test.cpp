@@ -102,9 +102,12 @@ void ExpectFinite(const ContactAnalysis& a, const std::string& what) {
   }
   if (!a.contact) {
     ASSERT_FALSE(a.reason.empty()) << what;
+    ASSERT_NE(a.rejection, ContactRejection::kNone) << what << a.reason;
+    ASSERT_NE(a.rejection, ContactRejection::kNotRepresentable) << what << a.reason;
     ASSERT_EQ(a.reason.find("not representable"), std::string::npos) << what << a.reason;
     return;
   }
+  ASSERT_EQ(a.rejection, ContactRejection::kNone) << what;
   const Contact& c = *a.contact;
   ASSERT_TRUE(std::isfinite(c.yaw_rad) && std::isfinite(c.set.delta_m)) << what;
   for (const Eigen::Vector3d& p : c.set.AllPoints()) ASSERT_TRUE(p.allFinite()) << what;

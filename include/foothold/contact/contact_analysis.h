@@ -6,6 +6,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -62,6 +63,17 @@ struct Contact {
   std::optional<PositiveResidual> residual;
 };
 
+/// Why AnalyzeContact gave no contact.
+enum class ContactRejection {
+  kNone,              ///< There is a contact.
+  kNotContained,      ///< The footprint fits inside the boundary at no yaw, at the query's offset.
+  kYawOutside,        ///< The requested yaw is outside the valid yaw intervals.
+  kNotRepresentable,  ///< The lift, a contact point or the pose is not finite in double precision.
+};
+
+/// "none", "not_contained", "yaw_outside" or "not_representable".
+std::string_view ToString(ContactRejection rejection);
+
 struct ContactAnalysis {
   /// Whether the footprint fits inside the patch boundary at some yaw, at the query's offset.
   bool contained = false;
@@ -69,7 +81,11 @@ struct ContactAnalysis {
   std::vector<YawInterval> yaw_intervals;
   /// The contact at the requested yaw, or at the valid yaw nearest the heading.
   std::optional<Contact> contact;
-  /// Why there is no contact; empty when there is one.
+  /// Why there is no contact; kNone when there is one.
+  ContactRejection rejection = ContactRejection::kNone;
+  /// The rejection in words, with the values involved, such as "yaw 1.57 is outside the valid
+  /// yaw intervals" (the "reason" of ContactToJson and of the CLI); empty when there is a
+  /// contact.
   std::string reason;
 };
 
@@ -89,8 +105,8 @@ double NearestValidYaw(const std::vector<YawInterval>& intervals, double yaw_rad
 
 /// Runs the analysis. When the lift, a contact point or the foot's pose is not finite in double
 /// precision (sizes, curvatures or offsets far outside the physical range, e.g. a 1e-300 m ball
-/// or a 1e7 m paraboloid), there is no contact and the reason says so: the output never holds a
-/// NaN or an infinity.
+/// or a 1e7 m paraboloid), there is no contact (ContactRejection::kNotRepresentable): the output
+/// never holds a NaN or an infinity.
 /// @throws std::invalid_argument naming the field for a non-finite yaw, offset or heading, a
 ///     zero heading, or a tolerance or threshold out of range.
 ContactAnalysis AnalyzeContact(const Patch& patch, const Foot& foot, const ContactQuery& query);
