@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstddef>
+#include <limits>
 
 #include <Eigen/Core>
 
@@ -15,6 +16,10 @@
 #include "foothold/patch/boundary.h"
 
 namespace foothold::internal {
+
+/// Relative tolerance below which a circle is taken to touch the boundary exactly (16 machine
+/// epsilons of the lengths involved: see CircleOutsideArcs).
+inline constexpr double kTouchTolerance = 16.0 * std::numeric_limits<double>::epsilon();
 
 /// Room for the outside arcs of one circle: a polygon gives at most one per edge (4), an
 /// ellipse at most 2 (its crossing equation has at most 4 roots).
@@ -40,7 +45,7 @@ struct OutsideArcs {
 ///  - ellipse off the origin: the crossings of the degree-2 trigonometric polynomial
 ///      f(psi) = (cx + r cos psi)^2 / a^2 + (cy + r sin psi)^2 / b^2 - 1,
 ///    isolated by subdivision certified with the bound |f''| <= M2 and polished by safeguarded
-///    Newton (see the .cpp).
+///    Newton (AddOffCenterEllipseArcs, ellipse_crossings.h).
 /// `radius_squared_m2` is radius_m^2 to double-double precision (e.g. hx^2 + hy^2 formed exactly):
 /// the closed forms decide near-tangencies from squared lengths, where it keeps the foot's size
 /// from being rounded twice. A circle that reaches the boundary only tangentially (its excursion
