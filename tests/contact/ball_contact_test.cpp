@@ -3,19 +3,23 @@
 #include <cmath>
 #include <iostream>
 #include <map>
+#include <random>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "contact/oracle.h"
-#include "contact/random_patches.h"
 #include "foothold/common/error.h"
 #include "foothold/contact/spherical_foot.h"
+#include "support/random_patch.h"
 
 namespace foothold {
 namespace {
 
-using test::Random;
+using test::Chance;
+using test::LogUniform;
+using test::RandomPatchOfReach;
+using test::Uniform;
 
 constexpr double kTol = 1e-9;  // contact tolerance (m)
 
@@ -83,20 +87,20 @@ void CheckAgainstBruteForce(const Patch& patch, const SphericalFoot& foot, const
 }
 
 TEST(BallContact, MatchesBruteForceOnRandomPatchesOfEveryType) {
-  Random rnd(1171);
-  for (SurfaceType surface : test::kAllSurfaces) {
+  std::mt19937 rng(1171);
+  for (SurfaceType surface : kAllSurfaceTypes) {
     Worst worst;
     int below = 0;  // cases with a curvature above 1/R (more than one contact possible)
     for (int n = 0; n < 500; ++n) {
-      const SphericalFoot foot(rnd.LogUniform(0.01, 0.1));
+      const SphericalFoot foot(LogUniform(rng, 0.01, 0.1));
       const double R = foot.radius_m();
-      const Patch patch = test::RandomPatch(surface, R * rnd.Uniform(1.05, 2.5), 0.5, 80.0, rnd);
+      const Patch patch = RandomPatchOfReach(surface, R * Uniform(rng, 1.05, 2.5), 0.5, 80.0, rng);
       Eigen::Vector2d o = Eigen::Vector2d::Zero();
       bool found = false;
       for (int tries = 0; tries < 100 && !found; ++tries) {
-        o = rnd.Chance(0.3)
+        o = Chance(rng, 0.3)
                 ? Eigen::Vector2d::Zero()
-                : Eigen::Vector2d(rnd.Uniform(-1.5, 1.5) * R, rnd.Uniform(-1.5, 1.5) * R);
+                : Eigen::Vector2d(Uniform(rng, -1.5, 1.5) * R, Uniform(rng, -1.5, 1.5) * R);
         found = foot.Contained(patch.boundary(), 0.0, o);
       }
       if (!found) continue;
@@ -117,14 +121,14 @@ TEST(BallContact, MatchesBruteForceOnRandomPatchesOfEveryType) {
 TEST(BallContact, SmallOffsetsOnAxesMatchBruteForce) {
   // Near the symmetric cases the contacts come in nearly tied pairs: offsets of 0, 1e-12,
   // 1e-7 and 1e-4 m along each axis.
-  Random rnd(5);
+  std::mt19937 rng(5);
   Worst worst;
   for (SurfaceType surface :
        {SurfaceType::kEllipticParaboloid, SurfaceType::kHyperbolicParaboloid,
         SurfaceType::kCylindricParaboloid, SurfaceType::kCircularParaboloid}) {
     for (int n = 0; n < 12; ++n) {
       const SphericalFoot foot(0.05);
-      const Patch patch = test::RandomPatch(surface, 0.08, 10.0, 60.0, rnd);
+      const Patch patch = RandomPatchOfReach(surface, 0.08, 10.0, 60.0, rng);
       for (double e : {0.0, 1e-12, 1e-7, 1e-4}) {
         for (const Eigen::Vector2d& o :
              {Eigen::Vector2d(e, 0), Eigen::Vector2d(0, e), Eigen::Vector2d(e, -e)}) {

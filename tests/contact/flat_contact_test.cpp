@@ -3,20 +3,29 @@
 #include <cmath>
 #include <iostream>
 #include <map>
+#include <random>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "contact/oracle.h"
-#include "contact/random_patches.h"
 #include "foothold/common/error.h"
 #include "foothold/contact/rectangular_foot.h"
+#include "support/random_patch.h"
 
 namespace foothold {
 namespace {
 
-using test::Random;
-using test::Rotate;
+using test::Chance;
+using test::RandomPatchOfReach;
+using test::Uniform;
+
+// Rz(yaw) v.
+Eigen::Vector2d Rotate(double yaw, const Eigen::Vector2d& v) {
+  const double c = std::cos(yaw);
+  const double s = std::sin(yaw);
+  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
+}
 
 constexpr double kTol = 1e-9;  // contact tolerance (m)
 
@@ -112,23 +121,23 @@ void CheckAgainstBruteForce(const Patch& patch, const RectangularFoot& foot, dou
 }
 
 TEST(FlatContact, MatchesBruteForceOnRandomPatchesOfEveryType) {
-  Random rnd(20170101);
-  for (SurfaceType surface : test::kAllSurfaces) {
+  std::mt19937 rng(20170101);
+  for (SurfaceType surface : kAllSurfaceTypes) {
     Worst worst;
     for (int n = 0; n < 600; ++n) {
-      const double length = rnd.Uniform(0.05, 0.35);
-      const RectangularFoot foot(length, length * rnd.Uniform(0.3, 1.0));
+      const double length = Uniform(rng, 0.05, 0.35);
+      const RectangularFoot foot(length, length * Uniform(rng, 0.3, 1.0));
       const double reach = 0.5 * std::hypot(foot.length_m(), foot.width_m());
-      const Patch patch = test::RandomPatch(surface, reach, 0.1, 30.0, rnd);
+      const Patch patch = RandomPatchOfReach(surface, reach, 0.1, 30.0, rng);
       // A valid placement: the paper's centred case or a random offset, at a yaw that fits.
       bool found = false;
       double yaw = 0.0;
       Eigen::Vector2d o = Eigen::Vector2d::Zero();
       for (int tries = 0; tries < 200 && !found; ++tries) {
-        yaw = rnd.Uniform(0.0, 2.0 * M_PI);
-        o = rnd.Chance(0.3)
+        yaw = Uniform(rng, 0.0, 2.0 * M_PI);
+        o = Chance(rng, 0.3)
                 ? Eigen::Vector2d::Zero()
-                : Eigen::Vector2d(rnd.Uniform(-0.6, 0.6) * reach, rnd.Uniform(-0.6, 0.6) * reach);
+                : Eigen::Vector2d(Uniform(rng, -0.6, 0.6) * reach, Uniform(rng, -0.6, 0.6) * reach);
         found = foot.Contained(patch.boundary(), yaw, o);
       }
       if (!found) continue;
@@ -147,12 +156,12 @@ TEST(FlatContact, MatchesBruteForceOnRandomPatchesOfEveryType) {
 
 TEST(FlatContact, ExactAtStructuredYawsAndOffsets) {
   // Yaws on the symmetry axes and offsets on the axes, where contacts tie and lines appear.
-  Random rnd(42);
+  std::mt19937 rng(42);
   Worst worst;
-  for (SurfaceType surface : test::kAllSurfaces) {
+  for (SurfaceType surface : kAllSurfaceTypes) {
     for (int n = 0; n < 20; ++n) {
       const RectangularFoot foot(0.2, 0.1);
-      const Patch patch = test::RandomPatch(surface, 0.13, 0.2, 20.0, rnd);
+      const Patch patch = RandomPatchOfReach(surface, 0.13, 0.2, 20.0, rng);
       for (double yaw : {0.0, M_PI / 2, M_PI, 1.5 * M_PI, M_PI / 4}) {
         for (const Eigen::Vector2d& o :
              {Eigen::Vector2d(0, 0), Eigen::Vector2d(0.01, 0), Eigen::Vector2d(0, -0.01)}) {

@@ -14,6 +14,7 @@
 
 #include "foothold/fitting/convex_hull.h"
 #include "foothold/geometry/so3.h"
+#include "support/random_patch.h"
 
 namespace foothold {
 namespace {
@@ -22,11 +23,7 @@ constexpr int kPoints = 500;
 constexpr int kTrials = 150;
 constexpr double kP = kDefaultCoverageProbability;
 
-Pose RandomPose(std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  return Pose(Eigen::Vector3d(u(rng), u(rng), u(rng)) * 2.0,
-              Eigen::Vector3d(u(rng), u(rng), u(rng)));
-}
+using test::RandomPoseInBox;
 
 // The min / max of a ratio over trials, for the summary line.
 struct Range {
@@ -155,7 +152,7 @@ TEST(FitBoundary, PlaneBoundariesMatchEvenlySpreadRegions) {
   std::uniform_real_distribution<double> gamma(0.35, 1.22);
   Range circle, ellipse_x, ellipse_y, rect_x, rect_y, quad_area, quad_vertex, rect_vertex;
   for (int trial = 0; trial < kTrials; ++trial) {
-    const Pose X_WL = RandomPose(rng);
+    const Pose X_WL = RandomPoseInBox(rng, 2.0, Eigen::Vector3d::Ones());
     const Eigen::Vector2d centre(offset(rng), offset(rng));
     const double theta = angle(rng);
     const double a = size(rng);
@@ -246,7 +243,7 @@ TEST(FitBoundary, CurvedBoundariesMatchEvenlySpreadRegions) {
   std::uniform_real_distribution<double> slide(-0.1, 0.1);
   Range circ, sphere, ell_x, ell_y, hyp_x, hyp_y, cyl_x, cyl_y, cylp_x, cylp_y;
   for (int trial = 0; trial < kTrials; ++trial) {
-    const Pose X_WL = RandomPose(rng);
+    const Pose X_WL = RandomPoseInBox(rng, 2.0, Eigen::Vector3d::Ones());
     const double a = size(rng);
     const double b = a / aspect(rng);
     const double sign = trial % 2 == 0 ? 1.0 : -1.0;
@@ -322,7 +319,7 @@ TEST(FitBoundary, CurvedBoundariesMatchEvenlySpreadRegions) {
 
 TEST(FitBoundary, CylindricParaboloidAlongYSlidesAlongY) {
   std::mt19937_64 rng(3);
-  const Pose X_WL = RandomPose(rng);
+  const Pose X_WL = RandomPoseInBox(rng, 2.0, Eigen::Vector3d::Ones());
   const Eigen::Vector2d kv(2.0, 0.0);  // zero curvature along y: the axis is local y
   const RegionSample s =
       SampleRegion(Region::kRectangle, 0.05, 0.2, nullptr, Eigen::Vector2d(0, 0.07), 0, rng);
@@ -341,7 +338,7 @@ TEST(FitBoundary, QuadVerticesArePointsAndTheFrameIsCanonical) {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(-0.2, 0.2);
   for (int trial = 0; trial < 50; ++trial) {
-    const Pose X_WL = RandomPose(rng);
+    const Pose X_WL = RandomPoseInBox(rng, 2.0, Eigen::Vector3d::Ones());
     std::vector<Eigen::Vector2d> local;
     for (int i = 0; i < 200; ++i) local.emplace_back(u(rng), 0.5 * u(rng) + 0.3 * u(rng));
     std::vector<Eigen::Vector3d> p;
@@ -367,7 +364,7 @@ TEST(FitBoundary, QuadVerticesArePointsAndTheFrameIsCanonical) {
 
 TEST(FitBoundary, CoverageProbabilityScalesLengthsBySqrtP) {
   std::mt19937_64 rng(8);
-  const Pose X_WL = RandomPose(rng);
+  const Pose X_WL = RandomPoseInBox(rng, 2.0, Eigen::Vector3d::Ones());
   const RegionSample s =
       SampleRegion(Region::kEllipse, 0.2, 0.1, nullptr, Eigen::Vector2d(0.05, 0), 0.3, rng);
   const std::vector<Eigen::Vector3d> p = ToWorld(X_WL, s.u_L, nullptr, rng);
@@ -390,7 +387,7 @@ TEST(FitBoundary, CoverageProbabilityScalesLengthsBySqrtP) {
 
 TEST(FitBoundary, OutliersDoNotInflateTheBoundary) {
   std::mt19937_64 rng(9);
-  const Pose X_WL = RandomPose(rng);
+  const Pose X_WL = RandomPoseInBox(rng, 2.0, Eigen::Vector3d::Ones());
   RegionSample s = SampleRegion(Region::kDisk, 0.1, 0.1, nullptr, Eigen::Vector2d::Zero(), 0, rng);
   for (int i = 0; i < 5; ++i) s.u_L.push_back(Rotate(i, Eigen::Vector2d(0.35, 0.0)));
   const std::vector<Eigen::Vector3d> p = ToWorld(X_WL, s.u_L, nullptr, rng);
@@ -403,7 +400,7 @@ TEST(FitBoundary, OutliersDoNotInflateTheBoundary) {
 
 TEST(FitBoundary, SphereAndCylinderAreClampedToTheirRim) {
   std::mt19937_64 rng(10);
-  const Pose X_WL = RandomPose(rng);
+  const Pose X_WL = RandomPoseInBox(rng, 2.0, Eigen::Vector3d::Ones());
   // Points over a disk of radius 0.3 but a sphere of radius 1/k = 0.2: the radius is clamped.
   const RegionSample s =
       SampleRegion(Region::kDisk, 0.3, 0.3, nullptr, Eigen::Vector2d::Zero(), 0, rng);

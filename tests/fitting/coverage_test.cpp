@@ -16,11 +16,7 @@
 namespace foothold {
 namespace {
 
-Pose RandomPose(std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  return Pose(Eigen::Vector3d(u(rng), u(rng), u(rng)) * 2.0,
-              Eigen::Vector3d(u(rng), u(rng), u(rng)));
-}
+using test::RandomPoseInBox;
 
 Boundary RandomBoundary(BoundaryType type, std::mt19937_64& rng) {
   return test::RandomBoundaryIn(type, {0.05, 0.3, 0.4, 1.2}, rng);
@@ -86,7 +82,7 @@ TEST(Coverage, EvenlyCoveredBoundariesScoreNearOne) {
     const int trials = 40;
     for (int trial = 0; trial < trials; ++trial) {
       const Patch patch(SurfaceType::kPlane, Eigen::Vector2d::Zero(), RandomBoundary(type, rng),
-                        RandomPose(rng));
+                        RandomPoseInBox(rng, 2.0, Eigen::Vector3d::Ones()));
       const double c = Coverage(
           patch, UniformPoints(patch, 1000, rng, [](const Eigen::Vector2d&) { return true; }));
       sum += c;
@@ -105,7 +101,7 @@ TEST(Coverage, HalfEmptyBoundariesScoreNearHalf) {
     const int trials = 40;
     for (int trial = 0; trial < trials; ++trial) {
       const Patch patch(SurfaceType::kPlane, Eigen::Vector2d::Zero(), RandomBoundary(type, rng),
-                        RandomPose(rng));
+                        RandomPoseInBox(rng, 2.0, Eigen::Vector3d::Ones()));
       // Points on the half x > x_half, x_half splitting the area in two (by bisection).
       const auto [lo, hi] = patch.boundary().BoundingBox();
       double a = lo.x(), b = hi.x();
@@ -134,7 +130,7 @@ TEST(Coverage, MatchesTheLiteralGridOverTheEnlargedBox) {
   for (BoundaryType type : kTypes) {
     for (int trial = 0; trial < 15; ++trial) {
       const Patch patch(SurfaceType::kPlane, Eigen::Vector2d::Zero(), RandomBoundary(type, rng),
-                        RandomPose(rng));
+                        RandomPoseInBox(rng, 2.0, Eigen::Vector3d::Ones()));
       std::vector<Eigen::Vector3d> p =
           UniformPoints(patch, 150 + 50 * trial, rng,
                         [&](const Eigen::Vector2d& v) { return v.y() < 0.02 * trial; });
@@ -175,7 +171,7 @@ TEST(Coverage, CellSizeAndExpectedCount) {
 TEST(Coverage, CurvedPatchesUseTheLocalXyPlane) {
   std::mt19937_64 rng(5);
   const Patch sphere(SurfaceType::kSphere, Eigen::Vector2d(4, 4), Boundary::Circle(0.2),
-                     RandomPose(rng));
+                     RandomPoseInBox(rng, 2.0, Eigen::Vector3d::Ones()));
   const std::vector<Eigen::Vector3d> p =
       UniformPoints(sphere, 800, rng, [](const Eigen::Vector2d&) { return true; });
   EXPECT_GT(Coverage(sphere, p), 0.85);

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "foothold/geometry/so3.h"
+#include "support/random_patch.h"
 
 namespace foothold {
 namespace {
@@ -19,12 +20,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // A random pose with |r| up to pi and |t| up to a few meters.
-Pose RandomPose(std::mt19937_64& rng) {
-  std::normal_distribution<double> n(0.0, 1.0);
-  std::uniform_real_distribution<double> angle(0.0, M_PI);
-  const Eigen::Vector3d axis = Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized();
-  return Pose(angle(rng) * axis, 2.0 * Eigen::Vector3d(n(rng), n(rng), n(rng)));
-}
+using test::RandomPose;
 
 Eigen::Vector3d RandomPoint(std::mt19937_64& rng) {
   std::normal_distribution<double> n(0.0, 1.0);

@@ -87,4 +87,56 @@ std::vector<Patch> RandomPatches(int per_combo, std::mt19937_64& rng) {
   return out;
 }
 
+Patch RandomPatchOverWideRanges(std::mt19937_64& rng) {
+  const BoundaryRange range{0.01, 1.0, 1e-6, M_PI / 2 - 1e-6, true};
+  const Pose X_WL = RandomPoseInBox(rng, 3.0, Eigen::Vector3d(1e3, 1e3, 1e3));
+  // |k| r log-uniform in [1e-3, 3], over the boundary's circumscribed radius r.
+  const auto slope = [&] { return LogUniform(rng, 1e-3, 3.0); };
+  switch (RandomInt(rng, 7)) {
+    case 0:
+      return Patch(SurfaceType::kPlane, {0, 0},
+                   RandomBoundaryIn(static_cast<BoundaryType>(RandomInt(rng, 4)), range, rng),
+                   X_WL);
+    case 1: {
+      const Boundary b = RandomBoundaryIn(BoundaryType::kEllipse, range, rng);
+      const double r = b.CircumscribedRadius();
+      const double kx = RandomSign(rng) * slope() / r;
+      double ky = std::copysign(slope() / r, kx);
+      if (ky == kx) ky *= 1.5;
+      return Patch(SurfaceType::kEllipticParaboloid, {kx, ky}, b, X_WL);
+    }
+    case 2: {
+      const Boundary b = RandomBoundaryIn(BoundaryType::kEllipse, range, rng);
+      const double r = b.CircumscribedRadius();
+      const double kx = RandomSign(rng) * slope() / r;
+      return Patch(SurfaceType::kHyperbolicParaboloid, {kx, -std::copysign(slope() / r, kx)}, b,
+                   X_WL);
+    }
+    case 3: {
+      const Boundary b = RandomBoundaryIn(BoundaryType::kRectangle, range, rng);
+      return Patch(SurfaceType::kCylindricParaboloid,
+                   {0, RandomSign(rng) * slope() / b.CircumscribedRadius()}, b, X_WL);
+    }
+    case 4: {
+      const Boundary b = RandomBoundaryIn(BoundaryType::kCircle, range, rng);
+      const double k = RandomSign(rng) * slope() / b.CircumscribedRadius();
+      return Patch(SurfaceType::kCircularParaboloid, {k, k}, b, X_WL);
+    }
+    case 5: {
+      const Boundary b = RandomBoundaryIn(BoundaryType::kCircle, range, rng);
+      const double limit = 1.0 / b.parameters()[0];
+      const double k =
+          RandomSign(rng) * (RandomInt(rng, 10) == 0 ? limit : Uniform(rng, 1e-3, 1.0) * limit);
+      return Patch(SurfaceType::kSphere, {k, k}, b, X_WL);
+    }
+    default: {
+      const Boundary b = RandomBoundaryIn(BoundaryType::kRectangle, range, rng);
+      const double limit = 1.0 / b.parameters()[1];
+      const double k =
+          RandomSign(rng) * (RandomInt(rng, 10) == 0 ? limit : Uniform(rng, 1e-3, 1.0) * limit);
+      return Patch(SurfaceType::kCylinder, {0, k}, b, X_WL);
+    }
+  }
+}
+
 }  // namespace foothold::test
