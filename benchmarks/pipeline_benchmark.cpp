@@ -1,8 +1,9 @@
 // The whole per-frame pipeline (RunPipeline: index, seeds, fits, contacts, map) on one core, on
 // an organized 640 x 480 cloud: the simulated scene (`foothold scene`) and a real one
 // (region_growing_rgb_tutorial.pcd, an OpenNI camera-frame cloud of a floor, read from
-// $FOOTHOLD_REAL_DATA, default ../shared/data/real), at 100 and 300 spread seeds, for a
-// 0.20 x 0.10 m sole. The counters are the mean milliseconds of each stage and the footholds
+// $FOOTHOLD_REAL_DATA, default ../shared/data/real), at 100 and 300 seeds with the defaults (up
+// found from the cloud, ground seeds), for a 0.20 x 0.10 m sole. The counters are the mean
+// milliseconds of each stage and the footholds
 // found (processor time, std::clock: on a loaded machine the wall clock also counts waiting);
 // peer_ms is the peer, a nanoflann k-d tree of the same frame built after each one, and per_peer
 // the frame's time in peer builds; BM_PipelineMaxPoints varies FitOptions::max_points at 300 seeds
@@ -79,6 +80,7 @@ void RunFrames(benchmark::State& state, const PointCloud& cloud, const PipelineO
       benchmark::DoNotOptimize(peer.valid_count());
     });
     state.ResumeTiming();
+    sum.up_s += result.cpu_timings.up_s;
     sum.index_s += result.cpu_timings.index_s;
     sum.seeds_s += result.cpu_timings.seeds_s;
     sum.fit_s += result.cpu_timings.fit_s;
@@ -87,6 +89,7 @@ void RunFrames(benchmark::State& state, const PointCloud& cloud, const PipelineO
     footholds = result.map.patches().size();
   }
   const double n = static_cast<double>(state.iterations());
+  state.counters["up_ms"] = 1e3 * sum.up_s / n;
   state.counters["index_ms"] = 1e3 * sum.index_s / n;
   state.counters["seeds_ms"] = 1e3 * sum.seeds_s / n;
   state.counters["fit_ms"] = 1e3 * sum.fit_s / n;
@@ -109,8 +112,6 @@ void BM_Pipeline(benchmark::State& state) {
   PipelineOptions options;
   options.seed_count = static_cast<std::size_t>(state.range(1));
   options.threads = 1;
-  // The real cloud is in the camera frame: up measured from its floor (pipeline_real_test.cpp).
-  if (real) options.up_W = Eigen::Vector3d(0.066, -0.844, -0.532);
   RunFrames(state, cloud, options);
 }
 BENCHMARK(BM_Pipeline)

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # foothold's main job on its built-in simulated scene: installs what is missing, builds, renders
 # the rough-terrain scene through a simulated 640x480 depth camera, then runs the whole pipeline
-# on it for a 20 x 10 cm sole: 200 seeds, fitted patches, contacts with positive residuals,
-# scores and the patch map, with an HTML view and a PNG picture of it. Outputs go to out/demo/.
+# on it for a 20 x 10 cm sole with the defaults (up found, 300 ground seeds, fitted patches,
+# contacts with positive residuals, scores and the patch map, with an HTML view and a PNG picture
+# of it), and judges the map against the scene's truth. Outputs go to out/demo/.
 # It installs only what the library and CLI need (scripts/setup.sh --demo) and builds only them,
 # in a folder of their own (build-demo: no tests, benchmarks or Python module, whose
 # dependencies it does not install; build/ stays the full build of scripts/test.sh).
@@ -20,7 +21,7 @@ echo "== the built-in rough-terrain scene through a simulated 640x480 depth came
 "$cli" info "$out/scene.pcd"
 
 echo "== footholds of a 20 x 10 cm sole: seeds, patches, contacts, positive residuals, the map"
-"$cli" run "$out/scene.pcd" --foot rect:0.20x0.10 --seeds 200 \
+"$cli" run "$out/scene.pcd" --foot rect:0.20x0.10 \
   --out "$out/map.json" --view "$out/map.html" --png "$out/map.png"
 
 python3 - "$out/map.json" <<'PY'
@@ -34,4 +35,6 @@ for p in best:
           f"{p['t'][2]:.2f}) m, residual {p['residual']*1000:.1f} mm, {c['type']} contact, "
           f"stable {c['stable']}, positive residual {c['positive_residual']*1000:.2f} mm")
 PY
+echo "== the stable footholds against the scene's truth: truly safe? how much seen ground covered?"
+"$cli" evaluate "$out/map.json" --truth "$out/scene_truth.json" --json "$out/evaluation.json"
 echo "wrote $out/map.json, $out/map.html (open it in a browser) and $out/map.png"

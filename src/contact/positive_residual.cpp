@@ -10,6 +10,15 @@
 namespace foothold {
 namespace {
 
+// Half sides of a box about the sole centre that holds the footprint: the rectangle itself, or
+// the footprint's circumscribed disc.
+Eigen::Vector2d FootprintBox(const RectangularFoot& foot) {
+  return {foot.length_m() / 2.0, foot.width_m() / 2.0};
+}
+Eigen::Vector2d FootprintBox(const Foot& foot) {
+  return Eigen::Vector2d::Constant(foot.FootprintRadius());
+}
+
 // The residual over point(0), .., point(n - 1). FootType is the foot's dynamic type when it is a
 // final class (Dispatch), so that its per-point InFootprint and SoleHeight inline.
 template <typename FootType, typename PointAt>
@@ -21,13 +30,21 @@ PositiveResidual Compute(const FootType& foot, const Pose& X_WS, std::size_t n, 
   out.threshold_m = threshold_m;
   double sum_sq = 0.0;
   double highest = -std::numeric_limits<double>::infinity();
+  // p_S = R^T (p_W - t) a row at a time: most points of a search ball lie outside the
+  // footprint's box on x or y, and need neither the other rows nor the footprint test.
+  const Eigen::Matrix3d R_SW = X_WS.R().transpose();
+  const Eigen::Vector2d box = FootprintBox(foot);
   for (std::size_t k = 0; k < n; ++k) {
     const Eigen::Vector3f& p = point(k);
     if (!p.allFinite()) continue;
-    const Eigen::Vector3d p_S = X_WS.ToLocal(p.cast<double>());
-    const Eigen::Vector2d xy = p_S.head<2>();
+    const Eigen::Vector3d d = p.cast<double>() - X_WS.t();
+    const double x = R_SW.row(0).dot(d);
+    if (std::abs(x) > box.x()) continue;
+    const double y = R_SW.row(1).dot(d);
+    if (std::abs(y) > box.y()) continue;
+    const Eigen::Vector2d xy(x, y);
     if (!foot.InFootprint(xy)) continue;
-    const double height = p_S.z() - foot.SoleHeight(xy);
+    const double height = R_SW.row(2).dot(d) - foot.SoleHeight(xy);
     ++out.points_in_footprint;
     highest = std::max(highest, height);
     if (height > 0.0) {

@@ -1,10 +1,8 @@
 #include "foothold/fitting/seeds.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <random>
 #include <string>
 
@@ -294,32 +292,32 @@ std::vector<Eigen::Vector3d> SalientCellSeeds(const PointCloud& cloud,
   RequireValue(viewpoint_W.allFinite(), "viewpoint_W", viewpoint_W.transpose(),
                "must be finite (m)");
   SurfaceCellOptions cell_options;
-  cell_options.cell_size_m = options.normal_radius_m;
+  cell_options.cell_size_m = options.normal_radius_m / 2.0;
   cell_options.min_count = 3;
   cell_options.viewpoint_W = viewpoint_W;
-  const SurfaceCells large = ComputeSurfaceCells(cloud, cell_options);
-  cell_options.cell_size_m = options.normal_radius_m / 2.0;
-  const SurfaceCells small = ComputeSurfaceCells(cloud, cell_options);
-  // A cell's centroid lies inside its cube, so floor(centroid / r) names the large cube that
-  // holds a small cube (r/2 divides r: the grids share their corners).
-  const auto key = [&](const Eigen::Vector3d& p) {
-    const Eigen::Vector3d c = (p / options.normal_radius_m).array().floor();
-    return std::array<std::int64_t, 3>{static_cast<std::int64_t>(c.x()),
-                                       static_cast<std::int64_t>(c.y()),
-                                       static_cast<std::int64_t>(c.z())};
-  };
-  std::map<std::array<std::int64_t, 3>, const SurfaceCell*> by_key;
-  for (const SurfaceCell& c : large.cells) by_key.emplace(key(c.centroid_W), &c);
+  const SurfaceCellPair cells = ComputeSurfaceCellPair(cloud, cell_options);
+  const SurfaceCells& small = cells.fine;
+  const SurfaceCells& large = cells.coarse;
   const Eigen::Vector3d up_W = -options.gravity.normalized();
+  // Each large cell offers its salient small cell nearest its centroid: one candidate per large
+  // cell, so the farthest-point sampling costs what the ground seeds' does.
+  constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+  std::vector<std::size_t> best(large.cells.size(), kNone);
+  for (std::size_t i = 0; i < small.cells.size(); ++i) {
+    const SurfaceCell& c = small.cells[i];
+    if (cells.parent[i] == kNone || c.count * small.stride < options.min_neighbors) continue;
+    const SurfaceCell& p = large.cells[cells.parent[i]];
+    if (std::abs(p.normal_W.dot(c.normal_W)) < options.min_normal_agreement) continue;
+    if (p.normal_W.dot(up_W) < options.min_gravity_alignment) continue;
+    std::size_t& b = best[cells.parent[i]];
+    if (b == kNone || (c.centroid_W - p.centroid_W).squaredNorm() <
+                          (small.cells[b].centroid_W - p.centroid_W).squaredNorm()) {
+      b = i;
+    }
+  }
   std::vector<Eigen::Vector3d> salient_W;
-  for (const SurfaceCell& c : small.cells) {
-    if (c.count * small.stride < options.min_neighbors) continue;
-    const auto parent = by_key.find(key(c.centroid_W));
-    if (parent == by_key.end()) continue;
-    const Eigen::Vector3d& n_r = parent->second->normal_W;
-    if (std::abs(n_r.dot(c.normal_W)) < options.min_normal_agreement) continue;
-    if (n_r.dot(up_W) < options.min_gravity_alignment) continue;
-    salient_W.push_back(c.centroid_W);
+  for (const std::size_t b : best) {
+    if (b != kNone) salient_W.push_back(small.cells[b].centroid_W);
   }
   std::vector<Eigen::Vector3d> seeds_W;
   const double stop_sq = options.min_separation_m * options.min_separation_m;

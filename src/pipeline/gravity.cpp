@@ -102,6 +102,7 @@ void UpEstimateOptions::Validate() const {
   RequireValue(max_tilt_from_z_deg > 0.0 && max_tilt_from_z_deg <= 180.0, p + "max_tilt_from_z_deg",
                max_tilt_from_z_deg, "must be in (0, 180] (degrees)");
   RequireValue(min_area_m2 >= 0.0, p + "min_area_m2", min_area_m2, "must be >= 0 (m^2)");
+  RequireValue(max_points >= 1, p + "max_points", max_points, "must be >= 1");
 }
 
 UpEstimate EstimateUp(const PointCloud& cloud, const Eigen::Vector3d& viewpoint_W,
@@ -118,6 +119,7 @@ UpEstimate EstimateUp(const PointCloud& cloud, const Eigen::Vector3d& viewpoint_
   out.camera_frame = IsOpticalFrame(cloud);
   SurfaceCellOptions cell_options;
   cell_options.cell_size_m = options.cell_size_m;
+  cell_options.max_points = options.max_points;
   cell_options.viewpoint_W = viewpoint_W;
   std::vector<SurfaceCell> flat;
   for (const SurfaceCell& c : ComputeSurfaceCells(cloud, cell_options).cells) {
@@ -158,19 +160,22 @@ UpEstimate EstimateUp(const PointCloud& cloud, const Eigen::Vector3d& viewpoint_
   double best_area = 0.0;
   Eigen::Vector3d best = Eigen::Vector3d::UnitZ();
   std::vector<std::size_t> used;
+  std::vector<Eigen::Vector3d> bin_direction(bin_sum.size(), Eigen::Vector3d::Zero());
   for (std::size_t b = 0; b < bin_sum.size(); ++b) {
-    if (bin_area[b] > 0.0) used.push_back(b);
+    if (!(bin_area[b] > 0.0) || !(bin_sum[b].norm() > 0.0)) continue;
+    used.push_back(b);
+    bin_direction[b] = bin_sum[b].normalized();
   }
   // The plausible directions first; a cloud in none of the conventions (say a frame levelled
   // with x down) gets its largest group of any direction.
   bool plausible = true;
   for (const bool restrict : {true, false}) {
     for (const std::size_t b : used) {
-      const Eigen::Vector3d u = bin_sum[b].normalized();
+      const Eigen::Vector3d& u = bin_direction[b];
       if (restrict && Plausibility(u, out.camera_frame, options) <= 0.0) continue;
       double area = 0.0;
       for (const std::size_t o : used) {
-        if (bin_sum[o].normalized().dot(u) >= cos_cluster) area += bin_area[o];
+        if (bin_direction[o].dot(u) >= cos_cluster) area += bin_area[o];
       }
       if (area > best_area) {
         best_area = area;

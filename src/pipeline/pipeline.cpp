@@ -149,8 +149,9 @@ struct FootprintGrid {
   std::vector<std::uint8_t> inside;
 
   double cell_m;
+  bool flat_sole;  // a rectangular sole: SoleHeight is 0 everywhere
 
-  FootprintGrid(const Foot& foot, double cell) : cell_m(cell) {
+  FootprintGrid(const Foot& foot, double cell) : cell_m(cell), flat_sole(foot.Kind() == "rect") {
     lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
     Eigen::Vector2d hi = -lo;
     for (const Eigen::Vector2d& p : foot.FootprintOutline()) {
@@ -179,18 +180,30 @@ FootprintCheck CheckFootprint(const Foot& foot, const FootprintGrid& grid, const
   FootprintCheck check;
   // 0: outside the footprint, 1: unseen, 2: seen, 3: supported.
   std::vector<std::uint8_t> state(grid.inside);
-  const Eigen::Matrix3d R_SW = X_WS.R().transpose();
-  const Eigen::Vector3d t_W = X_WS.t();
-  const Eigen::Vector2d scale(grid.nx / grid.size.x(), grid.ny / grid.size.y());
-  for (const std::size_t k : near) {
-    const Eigen::Vector3d q_S = R_SW * (cloud.points[k].cast<double>() - t_W);
-    const int i = static_cast<int>(std::floor((q_S.x() - grid.lo.x()) * scale.x()));
-    const int j = static_cast<int>(std::floor((q_S.y() - grid.lo.y()) * scale.y()));
-    if (i < 0 || i >= grid.nx || j < 0 || j >= grid.ny) continue;
-    std::uint8_t& s = state[grid.Cell(i, j)];
+  // In float, the points' own precision, one row of R_SW at a time: most points of the reach
+  // ball fall outside the footprint's box on x or y and need no third row.
+  const Eigen::Matrix3f R_SW = X_WS.R().transpose().cast<float>();
+  const Eigen::Vector3f t_W = X_WS.t().cast<float>();
+  const float sx = static_cast<float>(grid.nx / grid.size.x());
+  const float sy = static_cast<float>(grid.ny / grid.size.y());
+  const float lox = static_cast<float>(grid.lo.x()), loy = static_cast<float>(grid.lo.y());
+  // At most about 1500 of the ball's points, every s-th: a 2.5 cm cell of a depth image holds
+  // dozens, so the check keeps its cells' verdicts at a fraction of the cost; a bump's points
+  // are counted s times.
+  const std::size_t stride = (near.size() + 1499) / 1500;
+  for (std::size_t n = 0; n < near.size(); n += stride) {
+    const Eigen::Vector3f d = cloud.points[near[n]] - t_W;
+    const float fi = (R_SW.row(0).dot(d) - lox) * sx;
+    if (!(fi >= 0.0f && fi < static_cast<float>(grid.nx))) continue;
+    const float fj = (R_SW.row(1).dot(d) - loy) * sy;
+    if (!(fj >= 0.0f && fj < static_cast<float>(grid.ny))) continue;
+    std::uint8_t& s = state[grid.Cell(static_cast<int>(fi), static_cast<int>(fj))];
     if (s == 0) continue;
-    const double above = q_S.z() - foot.SoleHeight(q_S.head<2>());
-    check.points_high += above > bump_m && above <= reach_m;
+    double above = R_SW.row(2).dot(d);
+    if (!grid.flat_sole) {
+      above -= foot.SoleHeight(Eigen::Vector2d(fi / sx + lox, fj / sy + loy));
+    }
+    if (above > bump_m && above <= reach_m) check.points_high += stride;
     if (s == 3) continue;
     const double h = std::abs(above);
     if (h <= support_m) {
@@ -267,10 +280,9 @@ void AnalyzeSeed(const PointCloud& cloud, const NeighborhoodIndex& index, const 
                      std::max(0.01, options.support_sigmas * out->noise_sigma_m),
                      std::max(0.01, options.bump_sigmas * out->noise_sigma_m));
   const FootprintCheck& f = out->footprint;
-  // Something under the sole (a risky positive residual) or ground the sensor did not see or
-  // that does not hold the sole: not a foothold to trust.
-  // And a patch that fits the points worse than their noise explains hides something (a rock's
-  // flank, an edge) that a single surface does not hold.
+  // Something under the sole (a risky positive residual), ground the sensor did not see or that
+  // does not hold the sole, or a patch that fits its points worse than their noise explains (a
+  // rock's flank, an edge a single surface does not hold): not a foothold to trust.
   const bool fits_to_noise =
       fit.rms_distance_m <=
       std::max(options.fit.max_residual_m, options.stable_residual_sigmas * out->noise_sigma_m);

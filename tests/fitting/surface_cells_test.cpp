@@ -2,6 +2,7 @@
 // points, and GroundSeeds / SalientCellSeeds on surfaces whose ground is known.
 #include "foothold/fitting/surface_cells.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <random>
@@ -81,10 +82,52 @@ TEST(SurfaceCells, MatchBruteForceBinningAndPca) {
   // A stride: at most about max_points points are used.
   options.max_points = 5000;
   const SurfaceCells strided = ComputeSurfaceCells(cloud, options);
-  EXPECT_EQ(strided.stride, 4u);
+  EXPECT_EQ(strided.stride, 5u);  // ceil(20001 points / 5000)
   std::size_t used = 0;
   for (const SurfaceCell& c : strided.cells) used += c.count;
   EXPECT_LE(used, 5000u);
+}
+
+TEST(SurfaceCells, APairIsTheCellsOfBothSizes) {
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i < 30000; ++i) {
+    const double x = u(rng), y = u(rng);
+    points.emplace_back(x + 3.0, y - 2.0, 0.3 * std::sin(2.0 * x) + 0.01 * u(rng));
+  }
+  const PointCloud cloud = Cloud(points);
+  SurfaceCellOptions options;
+  options.cell_size_m = 0.125;  // a power of 2: the two grids' corners coincide exactly
+  options.viewpoint_W = Eigen::Vector3d(3.0, -2.0, 5.0);
+  const SurfaceCellPair pair = ComputeSurfaceCellPair(cloud, options);
+  const SurfaceCells fine = ComputeSurfaceCells(cloud, options);
+  options.cell_size_m = 0.25;
+  const SurfaceCells coarse = ComputeSurfaceCells(cloud, options);
+  const auto same = [](const SurfaceCell& a, const SurfaceCell& b) {
+    return a.count == b.count && (a.centroid_W - b.centroid_W).norm() < 1e-9 &&
+           (a.spread_m - b.spread_m).norm() < 1e-7 && a.normal_W.dot(b.normal_W) > 1.0 - 1e-9;
+  };
+  ASSERT_EQ(pair.fine.cells.size(), fine.cells.size());
+  for (std::size_t i = 0; i < fine.cells.size(); ++i) {
+    EXPECT_TRUE(same(pair.fine.cells[i], fine.cells[i])) << i;
+  }
+  // The coarse cells are the direct ones, in the order of their first fine cube's first point:
+  // compare them as sets (by centroid).
+  ASSERT_EQ(pair.coarse.cells.size(), coarse.cells.size());
+  for (const SurfaceCell& c : coarse.cells) {
+    const auto match = std::find_if(pair.coarse.cells.begin(), pair.coarse.cells.end(),
+                                    [&](const SurfaceCell& p) { return same(p, c); });
+    EXPECT_NE(match, pair.coarse.cells.end());
+  }
+  // Each fine cell lies in its parent's cube.
+  ASSERT_EQ(pair.parent.size(), pair.fine.cells.size());
+  for (std::size_t i = 0; i < pair.parent.size(); ++i) {
+    ASSERT_LT(pair.parent[i], pair.coarse.cells.size());
+    const Eigen::Vector3d a = (pair.fine.cells[i].centroid_W / 0.25).array().floor();
+    const Eigen::Vector3d b = (pair.coarse.cells[pair.parent[i]].centroid_W / 0.25).array().floor();
+    EXPECT_EQ(a, b);
+  }
 }
 
 TEST(SurfaceCells, BadOptionsFailCleanly) {

@@ -217,20 +217,22 @@ TEST(PipelineReal, SameRandomSeedAndAnyThreadCountGiveTheSameMap) {
 //    the floor;
 //  - region_growing_rgb_tutorial.pcd (Kinect, an office floor): 103 stable on the floor;
 //  - TUM_depth.png (Kinect, an office floor and a desk): 53 stable, 41 on the floor.
-// Every stable foothold is near level (a slope under 25 degrees) with a positive residual of
-// millimetres.
+// Nine in ten stable footholds are level (a slope under 10 degrees: floors, treads, block tops;
+// the others on a chair or a box; on the cinder-block field, whose blocks are tilted, 80%), none
+// is risky or over unseen ground, and their positive residuals are millimetres.
 TEST(PipelineReal, DefaultsFindTheSupportSurfacesWithoutUp) {
   const std::unique_ptr<Foot> foot = ParseFoot("rect:0.20x0.10");
   const struct {
     const char* file;
     std::optional<Eigen::Vector3d> viewpoint_W;
     int min_stable;
+    double min_level_share;  // of the stable footholds, those under 10 degrees of slope
   } cases[] = {
-      {"tilted-steps.pcd", Eigen::Vector3d(0.248, 0.012, 1.806), 70},
-      {"terrain_med.pcd", Eigen::Vector3d(-0.029, -0.007, 0.088), 35},
-      {"0000_cloud.pcd", std::nullopt, 14},
-      {"region_growing_rgb_tutorial.pcd", std::nullopt, 50},
-      {"TUM_depth.png", std::nullopt, 25},
+      {"tilted-steps.pcd", Eigen::Vector3d(0.248, 0.012, 1.806), 70, 0.9},
+      {"terrain_med.pcd", Eigen::Vector3d(-0.029, -0.007, 0.088), 35, 0.7},
+      {"0000_cloud.pcd", std::nullopt, 14, 0.9},
+      {"region_growing_rgb_tutorial.pcd", std::nullopt, 50, 0.9},
+      {"TUM_depth.png", std::nullopt, 25, 0.9},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.file);
@@ -244,19 +246,21 @@ TEST(PipelineReal, DefaultsFindTheSupportSurfacesWithoutUp) {
     options.threads = 0;
     const PipelineResult result = RunPipeline(cloud, *foot, options);
     EXPECT_NE(result.up.source, UpSource::kGiven);
-    int stable = 0;
+    int stable = 0, level = 0;
     std::vector<double> positive_residuals_m;
     for (const SeedResult& seed : result.seeds) {
       if (!seed.map_index.has_value() || !seed.contact->contact->stable) continue;
       ++stable;
-      EXPECT_LT(seed.slope_rad, 25.0 * M_PI / 180.0);
+      level += seed.slope_rad < 10.0 * M_PI / 180.0;
       EXPECT_FALSE(seed.contact->contact->residual->risky);
       EXPECT_EQ(seed.footprint.unseen, 0u);
       positive_residuals_m.push_back(seed.contact->contact->residual->rms_m);
     }
-    std::cout << c.file << ": " << stable << " stable footholds, median positive residual "
+    std::cout << c.file << ": " << stable << " stable footholds (" << level
+              << " under 10 degrees), median positive residual "
               << 1e3 * Median(positive_residuals_m) << " mm; " << result.up.explanation << "\n";
     EXPECT_GE(stable, c.min_stable);
+    EXPECT_GE(level, c.min_level_share * stable);
     EXPECT_LT(Median(positive_residuals_m), 0.008);
   }
 }

@@ -150,12 +150,13 @@ std::vector<std::size_t> SalientSeeds(const PointCloud& cloud,
 
 /// The same tests on the cloud's surface cells, at a small share of the cost (the pipeline's
 /// salient seeds): the large normal n_r is that of the cell of side r = normal_radius_m holding
-/// a point, the small one n_{r/2} that of its cell of side r/2 (ComputeSurfaceCells, two passes
-/// over the points, normals toward `viewpoint_W`). A small cell with at least min_neighbors
+/// a point, the small one n_{r/2} that of its cell of side r/2 (ComputeSurfaceCellPair, one
+/// pass over the points, normals toward `viewpoint_W`). A small cell with at least min_neighbors
 /// points (counting the stride) is salient when |n_r . n_{r/2}| >= min_normal_agreement (DoN) and
-/// n_r . (-g) >= min_gravity_alignment (DoNG); max_seeds of the salient cells' centroids are
-/// picked by farthest-point sampling (first pick from random_seed; at least min_separation_m
-/// apart when it is > 0). max_candidates is not used. Deterministic; O(points + seeds x cells).
+/// n_r . (-g) >= min_gravity_alignment (DoNG); each large cell offers its salient small cell
+/// nearest its centroid, and max_seeds of those centroids are picked by farthest-point sampling
+/// (first pick from random_seed; at least min_separation_m apart when it is > 0). max_candidates is
+/// not used. Deterministic; O(points + seeds x cells).
 /// @throws std::invalid_argument for bad options, as EvaluateSaliency.
 std::vector<Eigen::Vector3d> SalientCellSeeds(const PointCloud& cloud,
                                               const SalientSeedOptions& options,

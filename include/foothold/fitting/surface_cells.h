@@ -32,8 +32,8 @@ struct SurfaceCell {
 struct SurfaceCellOptions {
   /// The cube side (m), > 0.
   double cell_size_m = 0.1;
-  /// Use at most about this many valid points (every s-th, s = ceil(valid / max_points)), >= 1;
-  /// `count` is of the points used.
+  /// Use at most this many points: the valid ones among every s-th point of the cloud, s =
+  /// ceil(points / max_points), >= 1; `count` is of the points used.
   std::size_t max_points = 60000;
   /// Cells with fewer points are left out, >= 3.
   std::size_t min_count = 6;
@@ -48,7 +48,7 @@ struct SurfaceCells {
   /// The cells that hold at least min_count points, in the order their first point appears in
   /// the cloud (deterministic).
   std::vector<SurfaceCell> cells;
-  /// Every stride-th valid point was used (>= 1): a cell's points in the cloud are about
+  /// Every stride-th point was used (>= 1): a cell's points in the cloud are about
   /// stride x count.
   std::size_t stride = 1;
 };
@@ -56,5 +56,17 @@ struct SurfaceCells {
 /// The cells of `cloud`. O(points) time.
 /// @throws std::invalid_argument if the options are invalid.
 SurfaceCells ComputeSurfaceCells(const PointCloud& cloud, const SurfaceCellOptions& options);
+
+/// The cells of side cell_size_m (`fine`) and of twice that side (`coarse`, each the union of the
+/// eight fine cubes in it), from one pass over the points: parent[i] indexes coarse.cells for
+/// fine.cells[i], or is SIZE_MAX when that coarse cell holds fewer than min_count points.
+struct SurfaceCellPair {
+  SurfaceCells fine;
+  SurfaceCells coarse;
+  std::vector<std::size_t> parent;
+};
+
+/// @throws std::invalid_argument if the options are invalid.
+SurfaceCellPair ComputeSurfaceCellPair(const PointCloud& cloud, const SurfaceCellOptions& options);
 
 }  // namespace foothold

@@ -52,6 +52,10 @@ struct UpEstimateOptions {
   double max_tilt_from_z_deg = 60.0;
   /// The groups must hold at least this area (m^2) of flat surface, >= 0.
   double min_area_m2 = 0.05;
+  /// The cells use at most this many points (SurfaceCellOptions::max_points), >= 1: with
+  /// fewer, the rings of a lidar thin out to lines in most cells (a 1024 x 128 ring scan of the
+  /// scene sampled at every 7th point tilts up by 16 degrees toward its slope).
+  std::size_t max_points = 60000;
 
   /// @throws std::invalid_argument naming the option, its value and the rule it breaks.
   void Validate() const;
