@@ -17,6 +17,7 @@
 #include "foothold/fitting/seeds.h"
 #include "foothold/io/fit_json.h"
 #include "foothold/io/patch_json.h"
+#include "geometry/hull_contains_origin.h"
 
 namespace foothold {
 namespace {
@@ -122,25 +123,6 @@ std::vector<Eigen::Vector3d> PickSeeds(const PointCloud& cloud, const Neighborho
   return SalientCellSeeds(cloud, salient, viewpoint_W);
 }
 
-// Whether the origin lies in the convex hull of `points`: unless every point lies strictly on
-// one side of a line through the origin, i.e. unless consecutive directions (sorted by angle)
-// leave a gap larger than pi. A point at the origin contains it.
-bool HullContainsOrigin(const std::vector<Eigen::Vector2d>& points) {
-  std::vector<double> angles;
-  angles.reserve(points.size());
-  for (const Eigen::Vector2d& p : points) {
-    if (p.squaredNorm() == 0.0) return true;
-    angles.push_back(std::atan2(p.y(), p.x()));
-  }
-  if (angles.size() < 2) return false;
-  std::sort(angles.begin(), angles.end());
-  double largest_gap = angles.front() + 2.0 * M_PI - angles.back();
-  for (std::size_t i = 1; i < angles.size(); ++i) {
-    largest_gap = std::max(largest_gap, angles[i] - angles[i - 1]);
-  }
-  return largest_gap <= M_PI;
-}
-
 // The footprint's cells: a grid of about cell_m over the footprint's bounding box, a cell
 // counted when its centre is in the footprint.
 struct FootprintGrid {
@@ -225,7 +207,7 @@ FootprintCheck CheckFootprint(const Foot& foot, const FootprintGrid& grid, const
       }
     }
   }
-  check.centre_supported = HullContainsOrigin(supported_S);
+  check.centre_supported = internal::HullContainsOrigin(supported_S);
   return check;
 }
 

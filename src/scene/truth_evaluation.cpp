@@ -5,6 +5,7 @@
 #include <string>
 
 #include "foothold/common/error.h"
+#include "geometry/hull_contains_origin.h"
 
 namespace foothold {
 namespace {
@@ -19,25 +20,6 @@ std::optional<RayHit> TopSurface(const Terrain& terrain, double x, double y) {
   const std::optional<TerrainHit> hit = terrain.Intersect(down);
   if (!hit.has_value()) return std::nullopt;
   return hit->hit;
-}
-
-// Whether the origin lies in the convex hull of `points`: it does unless every point lies
-// strictly on one side of some line through the origin, i.e. unless consecutive directions
-// (sorted by angle) leave a gap larger than pi. A point at the origin itself contains it.
-bool HullContainsOrigin(std::vector<Eigen::Vector2d> points) {
-  std::vector<double> angles;
-  angles.reserve(points.size());
-  for (const Eigen::Vector2d& p : points) {
-    if (p.squaredNorm() == 0.0) return true;
-    angles.push_back(std::atan2(p.y(), p.x()));
-  }
-  if (angles.size() < 2) return false;
-  std::sort(angles.begin(), angles.end());
-  double largest_gap = angles.front() + 2.0 * M_PI - angles.back();
-  for (std::size_t i = 1; i < angles.size(); ++i) {
-    largest_gap = std::max(largest_gap, angles[i] - angles[i - 1]);
-  }
-  return largest_gap <= M_PI;
 }
 
 FootholdTruth Judge(const Terrain& terrain, const SoleClaim& claim,
@@ -69,7 +51,7 @@ FootholdTruth Judge(const Terrain& terrain, const SoleClaim& claim,
     }
   }
   truth.support_share = static_cast<double>(supported_S.size()) / samples;
-  truth.centre_supported = HullContainsOrigin(supported_S);
+  truth.centre_supported = internal::HullContainsOrigin(supported_S);
   if (!supported_S.empty() && normal_sum_W.norm() > 0.0) {
     truth.true_slope_rad = std::acos(std::clamp(normal_sum_W.normalized().z(), -1.0, 1.0));
   }
