@@ -1,5 +1,6 @@
 #include "foothold/fitting/surface_cells.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -22,14 +23,15 @@ struct Moments {
   double sxx = 0, sxy = 0, sxz = 0, syy = 0, syz = 0, szz = 0;
 };
 
-// Cube coordinates packed into 63 bits, 21 a coordinate (cells up to 2^20 from the origin).
+// Cube coordinates packed into 63 bits, 21 a coordinate: cells up to 2^20 from the origin
+// (105 km for 0.1 m cells); farther points share the outermost cells (clamped before the
+// conversion, which would overflow for a float as large as 1e30).
 std::int64_t Key(const Eigen::Vector3f& p, double inverse_size) {
-  constexpr std::int64_t kHalf = std::int64_t{1} << 20;
-  constexpr std::int64_t kMask = (std::int64_t{1} << 21) - 1;
+  constexpr double kHalf = 1048576.0;  // 2^20
   std::int64_t key = 0;
   for (int a = 0; a < 3; ++a) {
-    const auto c = static_cast<std::int64_t>(std::floor(p(a) * inverse_size)) + kHalf;
-    key = (key << 21) | (c & kMask);
+    const double c = std::clamp(std::floor(p(a) * inverse_size), -kHalf, kHalf - 1.0) + kHalf;
+    key = (key << 21) | static_cast<std::int64_t>(c);
   }
   return key;
 }

@@ -141,8 +141,9 @@ struct FootprintGrid {
       hi = hi.cwiseMax(p);
     }
     size = hi - lo;
-    nx = std::max(1, static_cast<int>(std::lround(size.x() / cell_m)));
-    ny = std::max(1, static_cast<int>(std::lround(size.y() / cell_m)));
+    // At most 64 cells a side: a large sole gets larger cells, not a huge grid.
+    nx = static_cast<int>(std::clamp(std::round(size.x() / cell_m), 1.0, 64.0));
+    ny = static_cast<int>(std::clamp(std::round(size.y() / cell_m), 1.0, 64.0));
     inside.resize(static_cast<std::size_t>(nx * ny));
     for (int i = 0; i < nx; ++i) {
       for (int j = 0; j < ny; ++j) inside[Cell(i, j)] = foot.InFootprint(Centre(i, j));

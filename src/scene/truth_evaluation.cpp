@@ -25,10 +25,12 @@ std::optional<RayHit> TopSurface(const Terrain& terrain, double x, double y) {
 FootholdTruth Judge(const Terrain& terrain, const SoleClaim& claim,
                     const TruthEvaluationOptions& options) {
   const Eigen::Vector2d& half = claim.half_extents_m;
-  const int nx =
-      std::max(1, static_cast<int>(std::ceil(2.0 * half.x() / options.sample_spacing_m)));
-  const int ny =
-      std::max(1, static_cast<int>(std::ceil(2.0 * half.y() / options.sample_spacing_m)));
+  // At most 200 intervals a side: a large sole is sampled more coarsely, not endlessly.
+  const auto intervals = [&](double length) {
+    return static_cast<int>(std::clamp(std::ceil(length / options.sample_spacing_m), 1.0, 200.0));
+  };
+  const int nx = intervals(2.0 * half.x());
+  const int ny = intervals(2.0 * half.y());
   FootholdTruth truth;
   truth.max_penetration_m = -std::numeric_limits<double>::infinity();
   std::vector<Eigen::Vector2d> supported_S;

@@ -141,6 +141,11 @@ TEST(SurfaceCells, BadOptionsFailCleanly) {
   options.viewpoint_W.x() = NAN;
   EXPECT_THROW(ComputeSurfaceCells(PointCloud{}, options), std::invalid_argument);
   EXPECT_TRUE(ComputeSurfaceCells(PointCloud{}, {}).cells.empty());
+  // Coordinates far beyond the grid (1e30 m) share its outermost cells: no overflow.
+  std::vector<Eigen::Vector3d> far_points;
+  for (int i = 0; i < 6; ++i) far_points.emplace_back(1e30, -1e30, 0.01 * i);
+  const PointCloud far = Cloud(far_points);
+  EXPECT_EQ(ComputeSurfaceCells(far, {}).cells.size(), 1u);
 }
 
 // A floor (z = 0, 2 x 2 m, dense near x = 0 and sparse far: a sensor's falloff), a wall (x = 1)

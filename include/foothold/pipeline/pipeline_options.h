@@ -125,10 +125,10 @@ struct PipelineOptions {
   /// the RMS height of sensor noise above a sole is about sigma, so a risky sole has something
   /// under it, > 0.
   double risk_sigmas = 2.0;
-  /// The sole's footprint is checked in cells of about this side (m), > 0, doubled (up to 16
-  /// times) while it is below the sampling's stripe spacing 2 sigma(rho) / |n . d| at the sole
-  /// (n its normal, d the unit ray to it): a cell with no cloud point within residual_reach_m of
-  /// the sole is unseen ground, and a foothold over unseen ground is not stable
+  /// The sole's footprint is checked in cells of about this side (m; at most 64 cells a side),
+  /// > 0, doubled (up to 16 times) while it is below the sampling's stripe spacing 2 sigma(rho) /
+  /// |n . d| at the sole (n its normal, d the unit ray to it): a cell with no cloud point within
+  /// residual_reach_m of the sole is unseen ground, and a foothold over unseen ground is not stable
   /// (SeedResult::footprint).
   double footprint_cell_m = 0.025;
   /// A stable foothold needs at least this share of its footprint cells supported (a point

@@ -51,7 +51,7 @@ struct TruthEvaluationOptions {
   double max_slope_deg = 35.0;
   /// A seen ground point this close (m) to a truly safe stable sole is covered, >= 0.
   double coverage_distance_m = 0.10;
-  /// The sole's sample spacing (m), > 0.
+  /// The sole's sample spacing (m), > 0 (coarser when a side would take over 200 intervals).
   double sample_spacing_m = 0.01;
 
   /// @throws std::invalid_argument naming the option, its value and the rule it breaks.
