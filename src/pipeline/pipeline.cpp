@@ -123,6 +123,36 @@ std::vector<Eigen::Vector3d> PickSeeds(const PointCloud& cloud, const Neighborho
   return SalientCellSeeds(cloud, salient, viewpoint_W);
 }
 
+// The spacing (m) of a triangulating sensor's quantization stripes on a surface of unit normal
+// n_W seen along ray_W: about 2 sigma apart in depth, so 2 sigma / |n . d| apart along the
+// surface (d the unit ray; |n . d| taken as at least 0.1, a grazing view). A lidar's rings
+// spread the same way with range.
+double StripeSpacing(double sigma_m, const Eigen::Vector3d& ray_W, const Eigen::Vector3d& n_W) {
+  const double across = std::abs(ray_W.dot(n_W)) / std::max(ray_W.norm(), 1e-12);
+  return 2.0 * sigma_m / std::max(across, 0.1);
+}
+
+// The fit options at a seed where the sensor's noise is sigma_m and its stripes stripe_m apart
+// (docs/pipeline.md, "The sensor's noise"):
+//  - the residual test: rms <= max(fit.max_residual_m, residual_sigmas sigma);
+//  - the curvature that counts as zero: one that bends the patch by less than the noise over it
+//    (k r^2 / 2 <= sigma) cannot be told from a plane, and quantization stripes would otherwise
+//    curve far floor;
+//  - the coverage cells: widened to the stripe spacing when it is wider than the default cells
+//    (about 0.28 r: 50 cells over the bounding box of a disc of radius r), so that the gaps
+//    between stripes are not holes.
+SeedFitOptions AtSeed(const SeedFitOptions& base, const PipelineOptions& options, double sigma_m,
+                      double stripe_m, double radius_m) {
+  SeedFitOptions at = base;
+  at.fit.max_residual_m = std::max(options.fit.max_residual_m, options.residual_sigmas * sigma_m);
+  at.fit.curvature_tolerance =
+      std::max(options.fit.curvature_tolerance, 2.0 * sigma_m / (radius_m * radius_m));
+  if (options.fit.coverage.cell_size_m == 0.0 && stripe_m > 0.283 * radius_m) {
+    at.fit.coverage.cell_size_m = stripe_m;
+  }
+  return at;
+}
+
 // The footprint's cells: a grid of about cell_m over the footprint's bounding box, a cell
 // counted when its centre is in the footprint.
 struct FootprintGrid {
@@ -251,11 +281,10 @@ void AnalyzeSeed(const PointCloud& cloud, const NeighborhoodIndex& index, const 
   contact.residual =
       ComputePositiveResidual(foot, contact.X_WS, cloud.points, near, query.residual_threshold_m);
   // The footprint cells follow the sampling as the coverage cells do: the finest grid whose
-  // cells are at least the stripe spacing 2 sigma / |n . d| (n the sole normal, d the unit ray
-  // to the sole), so that stripes of a far depth image are not unseen ground.
-  const Eigen::Vector3d ray_W = (contact.X_WS.t() - viewpoint_W).normalized();
+  // cells are at least the stripe spacing on the sole, so that the stripes of a far depth image
+  // are not unseen ground.
   const double stripe_m =
-      2.0 * out->noise_sigma_m / std::max(std::abs(ray_W.dot(contact.X_WS.R().col(2))), 0.1);
+      StripeSpacing(out->noise_sigma_m, contact.X_WS.t() - viewpoint_W, contact.X_WS.R().col(2));
   std::size_t g = 0;
   while (g + 1 < grids.size() && grids[g].cell_m < stripe_m) ++g;
   out->footprint =
@@ -375,30 +404,12 @@ PipelineResult RunPipeline(const PointCloud& cloud, const Foot& foot,
   {
     ProgressReporter report(progress, "fit", seeds_W.size());
     internal::ParallelFor(seeds_W.size(), options.threads, [&](std::size_t s) {
-      // The residual test follows the sensor's noise at the seed's range.
       SeedResult& seed = result.seeds[s];
-      seed.noise_sigma_m = noise_floor + noise_quadratic * (seeds_W[s] - viewpoint_W).squaredNorm();
-      SeedFitOptions at_seed = fit_options;
-      at_seed.fit.max_residual_m =
-          std::max(options.fit.max_residual_m, options.residual_sigmas * seed.noise_sigma_m);
-      // So does the curvature that counts as zero: one that bends the surface by less than the
-      // noise over the patch (k r^2 / 2 <= sigma) cannot be told from a plane, and quantization
-      // stripes of a depth camera would otherwise curve far floor.
-      // And the coverage cells: a depth camera's quantization puts its points on stripes about
-      // 2 sigma apart in depth, so 2 sigma / |u . d| apart on ground seen along the unit ray d
-      // (a lidar's rings spread the same way with range), and cells narrower than that would
-      // call the gaps between stripes holes. Cells are widened to it when it is wider than the
-      // default cells (about 0.28 r: 50 cells over the bounding box of a disc of radius r).
       const Eigen::Vector3d ray_W = seeds_W[s] - viewpoint_W;
-      const double across =
-          std::max(std::abs(ray_W.dot(up_W)) / std::max(ray_W.norm(), 1e-12), 0.1);
-      const double stripe_m = 2.0 * seed.noise_sigma_m / across;
-      if (options.fit.coverage.cell_size_m == 0.0 && stripe_m > 0.283 * radius_m) {
-        at_seed.fit.coverage.cell_size_m = stripe_m;
-      }
-      at_seed.fit.curvature_tolerance = std::max(options.fit.curvature_tolerance,
-                                                 2.0 * seed.noise_sigma_m / (radius_m * radius_m));
-      seed.fit = FitAtSeed(cloud, index, seeds_W[s], at_seed);
+      seed.noise_sigma_m = noise_floor + noise_quadratic * ray_W.squaredNorm();
+      seed.fit = FitAtSeed(cloud, index, seeds_W[s],
+                           AtSeed(fit_options, options, seed.noise_sigma_m,
+                                  StripeSpacing(seed.noise_sigma_m, ray_W, up_W), radius_m));
       report.Step();
     });
   }
