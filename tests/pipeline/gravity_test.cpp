@@ -4,8 +4,10 @@
 // 0.985); 0000_cloud.pcd is levelled with +x down; region_growing_rgb_tutorial.pcd's floor normal
 // is (0.066, -0.844, -0.532) and table_scene_mug_stereo_textured.pcd's table top normal
 // (0.013, -0.836, -0.549) (both camera frames, measured with the pipeline at --max-slope 90).
-// TUM_depth.png (a Kinect looking down at an office floor): its floor normal, measured here the
-// same way, is (-0.004, -0.885, -0.465) within 1 degree. And the rules themselves on clouds
+// TUM_depth.png (a Kinect looking down at an office floor): its floor normal is
+// (0.006, -0.882, -0.471), the mean sole normal of the 44 plane footholds of `foothold run
+// TUM_depth.png --intrinsics 525,525,319.5,239.5 --depth-scale 5000 --up 0,-1,0 --max-slope 90`
+// (all within 10 degrees of one another). And the rules themselves on clouds
 // whose up is known by construction.
 #include "foothold/pipeline/gravity.h"
 
@@ -58,7 +60,7 @@ TEST(EstimateUp, SharedRealCloudsWithinTenDegrees) {
   CloudReadOptions read;
   read.depth_units_per_meter = 5000.0;
   read.intrinsics = PinholeIntrinsics{525.0, 525.0, 319.5, 239.5};
-  ExpectUp(ReadCloud(tum, read), Eigen::Vector3d::Zero(), Eigen::Vector3d(-0.004, -0.885, -0.465),
+  ExpectUp(ReadCloud(tum, read), Eigen::Vector3d::Zero(), Eigen::Vector3d(0.006, -0.882, -0.471),
            UpSource::kSurfaces);
 }
 
