@@ -2,8 +2,9 @@
 // validation and footprint checks) on several noise seeds of the built-in scene, judged against
 // the scene's truth (scene/truth_evaluation.h): the stable footholds are truly safe and cover the
 // seen up-facing ground. Measured at 300 seeds on noise seeds 1-6 (docs/pipeline.md): precision
-// 1.000, 1.000, 1.000, 0.988, 0.989, 0.989 (504 of 507 stable footholds truly safe, each unsafe
-// one a sole corner over a rock's edge), coverage 0.79-0.83.
+// 1.000, 1.000, 1.000, 1.000, 0.989, 0.988 (508 of 510 stable footholds truly safe, each unsafe
+// one a sole corner over the hidden far flank of a rock), coverage 0.809, 0.819, 0.769, 0.760,
+// 0.803, 0.760.
 #include <memory>
 
 #include <gtest/gtest.h>
