@@ -209,14 +209,14 @@ TEST(PipelineReal, SameRandomSeedAndAnyThreadCountGiveTheSameMap) {
 
 // The defaults, as a new user runs them: no up (EstimateUp finds it), ground seeds, the
 // sensor-aware validation. What a roboticist would mark by hand on each shared cloud, measured at
-// 300 seeds (docs/pipeline.md), with about half of it required here:
-//  - tilted-steps.pcd (lidar, a floor with a block staircase): 144 stable footholds, 143 on the
-//    floor (the block tops' footholds mostly lose their map cell to the floor's beside them);
-//  - terrain_med.pcd (lidar, a cinder-block field): 72 stable, on the ground and the block tops;
-//  - 0000_cloud.pcd (Kinect v2 looking down at a carpeted stair): 29 stable on the two treads and
-//    the floor;
-//  - region_growing_rgb_tutorial.pcd (Kinect, an office floor): 103 stable on the floor;
-//  - TUM_depth.png (Kinect, an office floor and a desk): 53 stable, 41 on the floor.
+// 300 seeds (docs/pipeline.md; stable footholds in the map, and of those under 10 degrees of
+// slope), with about half of it required here:
+//  - tilted-steps.pcd (lidar, a floor with a block staircase): 152, 148, nearly all on the floor
+//    (of 11 footholds found on the block tops, 1 or 2 keep a map cell);
+//  - terrain_med.pcd (lidar, a cinder-block field): 70, 56, on the ground and the block tops;
+//  - 0000_cloud.pcd (Kinect v2 looking down at a carpeted stair): 29, 27, on the treads and floor;
+//  - region_growing_rgb_tutorial.pcd (Kinect, an office floor): 120, 118;
+//  - TUM_depth.png (Kinect, an office floor and a desk): 52, 49.
 // Nine in ten stable footholds are level (a slope under 10 degrees: floors, treads, block tops;
 // the others on a chair or a box; on the cinder-block field, whose blocks are tilted, 80%), none
 // is risky or over unseen ground, and their positive residuals are millimetres.
