@@ -232,11 +232,11 @@ bool RunOne(const RunArgs& args, const PipelineConfig& config, const Foot& foot,
     const PipelineTimings& t = result.timings;
     const std::string name = batch ? prefix + path + ": " : "";
     std::fprintf(stderr,
-                 "run: %s%zu seeds, %zu footholds in the map (%d found); %.1f ms (index %.1f, "
-                 "seeds %.1f, fit %.1f, contact %.1f, map %.1f)\n",
+                 "run: %s%zu seeds, %zu footholds in the map (%d found); %.1f ms (up %.1f, index "
+                 "%.1f, seeds %.1f, fit %.1f, contact %.1f, map %.1f)\n",
                  name.c_str(), result.seeds.size(), result.map.patches().size(),
-                 map["outcomes"]["foothold"].get<int>(), 1e3 * t.total_s, 1e3 * t.index_s,
-                 1e3 * t.seeds_s, 1e3 * t.fit_s, 1e3 * t.contact_s, 1e3 * t.map_s);
+                 map["outcomes"]["foothold"].get<int>(), 1e3 * t.total_s, 1e3 * t.up_s,
+                 1e3 * t.index_s, 1e3 * t.seeds_s, 1e3 * t.fit_s, 1e3 * t.contact_s, 1e3 * t.map_s);
     std::fprintf(stderr, "run: %s\n", result.up.explanation.c_str());
     PrintSeedSummary(result, config.options);
   }
