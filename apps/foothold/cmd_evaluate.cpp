@@ -4,17 +4,14 @@
 // seen up-facing ground; a short table on stdout, all of it as JSON with --json.
 
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "cloud_input.h"
 #include "commands.h"
-#include "foothold/common/error.h"
 #include "foothold/contact/foot_factory.h"
 #include "foothold/contact/rectangular_foot.h"
 #include "foothold/pipeline/map_file.h"
@@ -31,18 +28,6 @@ struct EvaluateArgs {
   double max_slope = 35.0;
   double coverage_distance = 0.10;
 };
-
-nlohmann::json ReadJsonFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ParseError(path + ": cannot be opened");
-  std::stringstream text;
-  text << in.rdbuf();
-  try {
-    return nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::exception& e) {
-    throw ParseError(path + ": " + e.what());
-  }
-}
 
 Eigen::Vector3d Vector3At(const nlohmann::json& object, const char* key, const std::string& at) {
   const auto it = object.is_object() ? object.find(key) : object.end();
@@ -81,12 +66,7 @@ std::vector<SoleClaim> Claims(const MapFile& file, const std::string& path) {
 void RunEvaluate(const EvaluateArgs& args) {
   const MapFile file = ReadMapFile(args.map);
   const std::vector<SoleClaim> claims = Claims(file, args.map);
-  ScanTruth truth;
-  try {
-    truth = ScanTruthFromJson(ReadJsonFile(args.truth));
-  } catch (const std::invalid_argument& e) {
-    throw ParseError(args.truth + ": " + e.what());
-  }
+  const ScanTruth truth = ReadScanTruth(args.truth);
   TruthEvaluationOptions options;
   options.max_slope_deg = args.max_slope;
   options.coverage_distance_m = args.coverage_distance;

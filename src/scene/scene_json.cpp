@@ -5,6 +5,7 @@
 #include <type_traits>
 
 #include "foothold/common/error.h"
+#include "io/file_bytes.h"
 
 namespace foothold {
 namespace {
@@ -274,6 +275,17 @@ ScanTruth ScanTruthFromJson(const json& j) {
   if (!seed.is_number_unsigned()) ThrowInvalid("seed", Show(seed), "must be a whole number >= 0");
   truth.seed = seed.get<std::uint64_t>();
   return truth;
+}
+
+ScanTruth ReadScanTruth(const std::filesystem::path& path) {
+  const std::string text = internal::ReadFileText(path);
+  try {
+    return ScanTruthFromJson(nlohmann::json::parse(text));
+  } catch (const nlohmann::json::exception& e) {
+    throw ParseError(path.string() + ": " + e.what());
+  } catch (const std::invalid_argument& e) {
+    throw ParseError(path.string() + ": " + e.what());
+  }
 }
 
 }  // namespace foothold

@@ -3,15 +3,21 @@
 #include "foothold/scene/truth_evaluation.h"
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "foothold/common/error.h"
 #include "foothold/scene/scene_json.h"
+#include "support/test_data.h"
 
 namespace foothold {
 namespace {
+
+namespace fs = std::filesystem;
 
 const Eigen::Vector2d kHalf(0.10, 0.05);  // a 0.20 x 0.10 m sole
 
@@ -155,6 +161,27 @@ TEST(ScanTruthJson, ReadsBackWhatItWrites) {
   const SimulatedScan again = SimulateScan(truth.terrain, truth.camera, truth.seed);
   EXPECT_EQ(again.element, scan.element);
   EXPECT_EQ(again.status, scan.status);
+}
+
+TEST(ScanTruthJson, ReadsAFileAndNamesItInErrors) {
+  DepthCamera camera;
+  camera.intrinsics = CameraIntrinsics::Scaled(8, 6);
+  const fs::path dir = test::MakeTempDir("scan_truth");
+  std::ofstream(dir / "truth.json")
+      << ScanTruthToJson(DefaultTerrain(), camera, 5, SimulateScan(DefaultTerrain(), camera, 5));
+  const ScanTruth truth = ReadScanTruth(dir / "truth.json");
+  EXPECT_EQ(truth.seed, 5u);
+  EXPECT_EQ(ToJson(truth.camera), ToJson(camera));
+  std::ofstream(dir / "bad.json") << "{\"seed\": 1}";
+  for (const char* name : {"bad.json", "missing.json"}) {
+    try {
+      ReadScanTruth(dir / name);
+      ADD_FAILURE() << name << " was read";
+    } catch (const ParseError& e) {
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+    }
+  }
+  fs::remove_all(dir);
 }
 
 TEST(ScanTruthJson, BadTruthNamesTheField) {

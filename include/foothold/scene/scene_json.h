@@ -25,6 +25,7 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <string_view>
 
 #include <nlohmann/json.hpp>
@@ -65,5 +66,10 @@ DepthCamera DepthCameraFromJson(const nlohmann::json& json, std::string_view pat
 /// The terrain, camera and seed of ScanTruthToJson's object (the per-pixel arrays are not read:
 /// SimulateScan renders them again). @throws std::invalid_argument naming the field.
 ScanTruth ScanTruthFromJson(const nlohmann::json& json);
+
+/// Reads a scan truth file (`foothold scene --truth`).
+/// @throws foothold::ParseError naming the file for a file that cannot be read, bad JSON or bad
+///     content (the message of ScanTruthFromJson after the file's name).
+ScanTruth ReadScanTruth(const std::filesystem::path& path);
 
 }  // namespace foothold
