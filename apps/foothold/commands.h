@@ -62,4 +62,9 @@ void RegisterRun(CLI::App& app);
 /// truth (scene/truth_evaluation.h): precision and coverage (cmd_evaluate.cpp).
 void RegisterEvaluate(CLI::App& app);
 
+/// `foothold plan (MAP.json | CLOUD) --start X,Y,YAW [--start-z Z] --goal X,Y[,YAW]
+/// [--robot ROBOT.yaml] [--foot SPEC] [--out PLAN.json]`: footsteps from the start to the goal
+/// over a map file or a cloud fitted on demand (plan/footstep_planner.h; cmd_plan.cpp).
+void RegisterPlan(CLI::App& app);
+
 }  // namespace foothold::cli

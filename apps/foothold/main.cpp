@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   foothold::cli::RegisterScene(app);
   foothold::cli::RegisterRun(app);
   foothold::cli::RegisterEvaluate(app);
+  foothold::cli::RegisterPlan(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

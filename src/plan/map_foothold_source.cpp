@@ -1,0 +1,131 @@
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <unordered_map>
+
+#include "foothold/common/error.h"
+#include "foothold/contact/contact_analysis.h"
+#include "foothold/patch/sampling.h"
+#include "foothold/plan/foothold_source.h"
+#include "plan/height_grid.h"
+#include "plan/map_entry.h"
+
+namespace foothold {
+namespace {
+
+class MapFootholdSource final : public FootholdSource {
+ public:
+  MapFootholdSource(const PatchMap& map, const Foot& foot, const FootholdSourceOptions& options)
+      : map_(map),
+        foot_(foot),
+        options_(options),
+        snap_m_(options.snap_radius_m.value_or(map.cell_size_m())),
+        ground_(map.up_W()),
+        terrain_(ground_, TerrainSamples(map, options.terrain_cell_m), options.terrain_cell_m) {
+    for (const MapPatch& entry : map.patches()) facts_.push_back(internal::MapEntryFactsOf(entry));
+  }
+
+  const GroundFrame& ground() const override { return ground_; }
+  const Foot& foot() const override { return foot_; }
+
+  std::optional<StepFoothold> Find(const Eigen::Vector2d& g_G, double height_lo_m,
+                                   double height_hi_m,
+                                   const Eigen::Vector3d& heading_W) const override {
+    const double step = options_.yaw_resolution_deg * M_PI / 180.0;
+    const long yaw_bin = std::lround(ground_.Yaw(heading_W) / step);
+    const Eigen::Vector3d p_W = ground_.Point(g_G, 0.0);
+    std::optional<StepFoothold> best;
+    double best_value = -std::numeric_limits<double>::infinity();
+    for (const std::size_t i : map_.Near(p_W, snap_m_)) {
+      const MapPatch& entry = map_.patches()[i];
+      const double h = ground_.Height(entry.p_W);
+      if (!facts_[i].stable || h < height_lo_m || h > height_hi_m) continue;
+      const std::optional<StepFoothold>& f = ContactAt(i, yaw_bin);
+      if (!f.has_value()) continue;
+      // The map's best-near rule (PatchMap::BestNear) without its heading term: the contact is
+      // already at the wanted heading.
+      const double d = (map_.Ground(entry.p_W) - map_.Ground(p_W)).norm();
+      const double value = f->score * (1.0 - 0.5 * d / snap_m_);
+      if (value > best_value) {
+        best_value = value;
+        best = f;
+      }
+    }
+    return best;
+  }
+
+  std::optional<std::vector<Eigen::Vector3d>> AllFootholds() const override {
+    std::vector<Eigen::Vector3d> all;
+    for (std::size_t i = 0; i < facts_.size(); ++i) {
+      if (facts_[i].stable) all.push_back(map_.patches()[i].p_W);
+    }
+    return all;
+  }
+
+  double MaxHeightAlong(const Eigen::Vector2d& a_G, const Eigen::Vector2d& b_G,
+                        double half_width_m) const override {
+    return terrain_.MaxAlong(a_G, b_G, half_width_m);
+  }
+
+ private:
+  static std::vector<Eigen::Vector3f> TerrainSamples(const PatchMap& map, double cell_m) {
+    std::vector<Eigen::Vector3f> samples;
+    for (const MapPatch& entry : map.patches()) {
+      for (const Eigen::Vector3d& p : SampleGrid(entry.record.patch, 0.5 * cell_m)) {
+        samples.push_back(p.cast<float>());
+      }
+    }
+    return samples;
+  }
+
+  // The contact on entry i at yaw bin `bin` (cached): stable and contained, or absent.
+  const std::optional<StepFoothold>& ContactAt(std::size_t i, long bin) const {
+    const std::int64_t key = static_cast<std::int64_t>(i) * 100000 + (bin + 50000);
+    const auto it = contacts_.find(key);
+    if (it != contacts_.end()) return it->second;
+    const MapPatch& entry = map_.patches()[i];
+    ContactQuery query;
+    query.heading_W =
+        ground_.Heading(static_cast<double>(bin) * options_.yaw_resolution_deg * M_PI / 180.0);
+    const ContactAnalysis analysis = AnalyzeContact(entry.record.patch, foot_, query);
+    std::optional<StepFoothold> f;
+    if (analysis.contained && analysis.contact.has_value() && analysis.contact->stable) {
+      const Contact& c = *analysis.contact;
+      f = StepFoothold{
+          entry.record.patch, c.X_WS,      c.set.type, c.points_W, facts_[i].positive_residual_m,
+          facts_[i].risky,    entry.score, i};
+    }
+    return contacts_.emplace(key, std::move(f)).first->second;
+  }
+
+  const PatchMap& map_;
+  const Foot& foot_;
+  FootholdSourceOptions options_;
+  double snap_m_;
+  GroundFrame ground_;
+  internal::HeightGrid terrain_;
+  std::vector<internal::MapEntryFacts> facts_;
+  mutable std::unordered_map<std::int64_t, std::optional<StepFoothold>> contacts_;
+};
+
+}  // namespace
+
+void FootholdSourceOptions::Validate() const {
+  if (snap_radius_m.has_value()) {
+    RequireValue(std::isfinite(*snap_radius_m) && *snap_radius_m > 0.0, "snap_radius_m",
+                 *snap_radius_m, "must be a finite length > 0 (m)");
+  }
+  RequireValue(
+      std::isfinite(yaw_resolution_deg) && yaw_resolution_deg > 0.0 && yaw_resolution_deg <= 90.0,
+      "yaw_resolution_deg", yaw_resolution_deg, "must be in (0, 90] (degrees)");
+  RequireValue(std::isfinite(terrain_cell_m) && terrain_cell_m > 0.0, "terrain_cell_m",
+               terrain_cell_m, "must be a finite length > 0 (m)");
+}
+
+std::unique_ptr<FootholdSource> MakeMapFootholdSource(const PatchMap& map, const Foot& foot,
+                                                      const FootholdSourceOptions& options) {
+  options.Validate();
+  return std::make_unique<MapFootholdSource>(map, foot, options);
+}
+
+}  // namespace foothold
