@@ -31,6 +31,7 @@ struct PlanArgs {
   std::vector<double> start;
   std::optional<double> start_z;
   std::vector<double> goal;
+  double goal_z = 0.0;
   std::string robot;
   std::string foot;
   std::string config;
@@ -81,7 +82,7 @@ bool RunPlan(const PlanArgs& args) {
   request.start_W = Eigen::Vector3d(args.start[0], args.start[1], args.start_z.value_or(0.0));
   request.start_yaw_rad = args.start[2];
   request.start_height_given = args.start_z.has_value();
-  request.goal_W = Eigen::Vector3d(args.goal[0], args.goal[1], 0.0);
+  request.goal_W = Eigen::Vector3d(args.goal[0], args.goal[1], args.goal_z);
   if (args.goal.size() == 3) request.goal_yaw_rad = args.goal[2];
   const PlannerOptions options = Options(args);
 
@@ -114,9 +115,7 @@ bool RunPlan(const PlanArgs& args) {
     const std::unique_ptr<Foot> foot = ParseFoot(robot.foot);
     const FootholdFinder finder(cloud, *foot, config.options);
     if (!args.quiet) {
-      const Eigen::Vector3d& up = finder.up().up_W;
-      std::fprintf(stderr, "plan: up (%.3f, %.3f, %.3f): %s\n", up.x(), up.y(), up.z(),
-                   finder.up().explanation.c_str());
+      std::fprintf(stderr, "plan: %s\n", finder.up().explanation.c_str());
     }
     const std::unique_ptr<FootholdSource> source = MakeCloudFootholdSource(finder);
     result = PlanFootsteps(*source, robot, request, options);
@@ -150,11 +149,15 @@ void RegisterPlan(CLI::App& app) {
       ->expected(3)
       ->required();
   cmd->add_option("--start-z", args->start_z,
-                  "The start's z (m): the start footholds are then taken near its height");
+                  "The start's z (m): the start footholds are then taken near its height (the "
+                  "start is the point x,y,z; only its ground projection counts otherwise)");
   cmd->add_option("--goal", args->goal, "The goal x,y (m) and optionally its heading yaw (rad)")
       ->delimiter(',')
       ->expected(2, 3)
       ->required();
+  cmd->add_option("--goal-z", args->goal_z,
+                  "The goal's z (m, default 0): with --goal, a point of the cloud/map frame whose "
+                  "ground projection is the goal (for a frame whose up is not z)");
   cmd->add_option("--robot", args->robot,
                   "Robot YAML (config/robot.yaml lists every key with the default robot)");
   cmd->add_option("--foot", args->foot,

@@ -89,7 +89,8 @@ class MapFootholdSource final : public FootholdSource {
         ground_.Heading(static_cast<double>(bin) * options_.yaw_resolution_deg * M_PI / 180.0);
     const ContactAnalysis analysis = AnalyzeContact(entry.record.patch, foot_, query);
     std::optional<StepFoothold> f;
-    if (analysis.contained && analysis.contact.has_value() && analysis.contact->stable) {
+    if (analysis.contained && analysis.contact.has_value() && analysis.contact->stable &&
+        FootprintClear(analysis.contact->X_WS)) {
       const Contact& c = *analysis.contact;
       f = StepFoothold{
           entry.record.patch, c.X_WS,      c.set.type, c.points_W, facts_[i].positive_residual_m,
@@ -97,6 +98,26 @@ class MapFootholdSource final : public FootholdSource {
     }
     return contacts_.emplace(key, std::move(f)).first->second;
   }
+
+  // Whether no surface of the map rises more than kBumpTolerance_m above the sole at X_WS inside
+  // its footprint. The map's own positive residual and footprint checks were made at the map's
+  // yaw; a sole turned to another yaw covers other ground (a rock beside the patch), which the
+  // map's patches, sampled on the terrain grid, still show.
+  bool FootprintClear(const Pose& X_WS) const {
+    bool clear = true;
+    terrain_.ForEachNear(ground_.Ground(X_WS.t()), foot_.FootprintRadius(),
+                         [&](const Eigen::Vector2d& g, double h) {
+                           if (!clear) return;
+                           const Eigen::Vector3d p_S = X_WS.ToLocal(ground_.Point(g, h));
+                           if (p_S.z() > kBumpTolerance_m && foot_.InFootprint(p_S.head<2>())) {
+                             clear = false;
+                           }
+                         });
+    return clear;
+  }
+
+  // 1 cm: the pipeline's least bump height (PipelineOptions::bump_sigmas).
+  static constexpr double kBumpTolerance_m = 0.01;
 
   const PatchMap& map_;
   const Foot& foot_;

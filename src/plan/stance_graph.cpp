@@ -145,6 +145,13 @@ std::optional<std::array<int, 2>> StanceGraph::StartFootholds(std::string* reaso
     std::optional<int> id;
     for (const Eigen::Vector2d& d : StartOffsets(0.025)) {
       id = Query(nominal + d, lo, hi, yaw, &stats);
+      // The right foot keeps its distance from the left.
+      if (id.has_value() && side == 1 &&
+          (*id == ids[0] ||
+           ConvexPolygonGap(outline_[static_cast<std::size_t>(ids[0])],
+                            outline_[static_cast<std::size_t>(*id)]) < robot_.min_sole_gap_m)) {
+        id.reset();
+      }
       if (id.has_value()) break;
     }
     if (!id.has_value()) {

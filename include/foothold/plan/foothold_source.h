@@ -80,9 +80,11 @@ struct FootholdSourceOptions {
 /// Footholds of a patch map: the stable entries within snap_radius_m of the wanted point, each
 /// contact analysed again at the wanted heading (AnalyzeContact on the entry's patch: the contact
 /// pose, points and type at that yaw; it must be contained and stable). The positive residual and
-/// the footprint checks are the map's, made at the map's yaw (a map holds no cloud). Terrain
-/// heights: the map's patches sampled on the terrain grid (terrain the map does not hold is
-/// unknown). `map` and `foot` are referenced: they must outlive the source.
+/// the footprint checks are the map's, made at the map's yaw (a map holds no cloud); a sole
+/// turned to another yaw must also have no map surface more than 1 cm above it inside its
+/// footprint (the map's patches, stable or not, sampled on the terrain grid). Terrain heights:
+/// those samples (terrain the map does not hold is unknown). `map` and `foot` are referenced: they
+/// must outlive the source.
 /// @throws std::invalid_argument if options are invalid.
 std::unique_ptr<FootholdSource> MakeMapFootholdSource(const PatchMap& map, const Foot& foot,
                                                       const FootholdSourceOptions& options = {});
