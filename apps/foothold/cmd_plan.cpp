@@ -1,5 +1,6 @@
-// foothold plan (MAP.json | CLOUD) --start X,Y,YAW [--start-z Z] --goal X,Y[,YAW]
-//               [--robot ROBOT.yaml] [--foot rect:LxW|sphere:R] [--out PLAN.json] ...
+// foothold plan (MAP.json | CLOUD) --start X,Y,YAW [--start-z Z] --goal X,Y[,YAW] [--goal-z Z]
+//               [--robot ROBOT.yaml] [--foot rect:LxW|sphere:R] [--out PLAN.json]
+//               [--view PLAN.html] [--png PLAN.png] ...
 // Footsteps from the start to the goal (plan/footstep_planner.h): over a ready map (a map file of
 // `foothold run`), or over a cloud fitted on demand where the planner wants to step. Exit 1 with
 // the reason when there is no plan (the plan file then holds the path to the closest stance).
@@ -22,6 +23,8 @@
 #include "foothold/plan/footstep_planner.h"
 #include "foothold/plan/plan_json.h"
 #include "foothold/plan/robot_model.h"
+#include "foothold/view/html_view.h"
+#include "foothold/view/png_view.h"
 
 namespace foothold::cli {
 namespace {
@@ -40,6 +43,9 @@ struct PlanArgs {
   double weight = 0.0;
   std::size_t max_expansions = 0;
   std::string out;
+  std::string view;
+  std::string png;
+  std::vector<int> png_size = {1280, 960};
   bool quiet = false;
   CLI::Option* goal_tolerance_option = nullptr;
   CLI::Option* weight_option = nullptr;
@@ -88,8 +94,11 @@ bool RunPlan(const PlanArgs& args) {
 
   PlanResult result;
   nlohmann::json plan;
+  PointCloud cloud;  // empty over a map
+  nlohmann::json map_patches = nlohmann::json::array();
   if (IsMapFile(args.input.path)) {
     const MapFile file = ReadMapFile(args.input.path);
+    map_patches = file.map.ToJson()["patches"];
     if (!args.foot.empty()) {
       robot.foot = args.foot;
     } else if (args.robot.empty() && !file.foot.empty()) {
@@ -111,7 +120,7 @@ bool RunPlan(const PlanArgs& args) {
     PipelineConfig config;
     if (!args.config.empty()) config = ReadPipelineConfig(args.config);
     if (!args.up.empty() && args.up != "auto") config.options.up_W = ParseVector3(args.up, "--up");
-    const PointCloud cloud = ReadCloudInput(args.input);
+    cloud = ReadCloudInput(args.input);
     const std::unique_ptr<Foot> foot = ParseFoot(robot.foot);
     const FootholdFinder finder(cloud, *foot, config.options);
     if (!args.quiet) {
@@ -122,6 +131,11 @@ bool RunPlan(const PlanArgs& args) {
     plan = PlanToJson(result, *source, request);
   }
   Report(result, args);
+  if (!args.view.empty() || !args.png.empty()) {
+    const nlohmann::json view = PlanViewJson(plan, map_patches);
+    if (!args.view.empty()) WriteHtmlView(args.view, cloud, view);
+    if (!args.png.empty()) WritePngView(args.png, cloud, view, args.png_size[0], args.png_size[1]);
+  }
   const std::string text = plan.dump(2) + "\n";
   if (args.out.empty()) {
     std::cout << text;
@@ -176,6 +190,14 @@ void RegisterPlan(CLI::App& app) {
   args->max_expansions_option = cmd->add_option("--max-expansions", args->max_expansions,
                                                 "The search's budget (default 20000)");
   cmd->add_option("--out", args->out, "Plan file to write (default: stdout)");
+  cmd->add_option("--view", args->view,
+                  "Also write a self-contained HTML view: the cloud (or the map's patches) with "
+                  "the steps numbered, left soles blue, right soles orange");
+  cmd->add_option("--png", args->png, "Also write a PNG picture of the same");
+  cmd->add_option("--png-size", args->png_size, "The picture's size in pixels: W,H")
+      ->delimiter(',')
+      ->expected(2)
+      ->default_str("1280,960");
   cmd->add_flag("--quiet", args->quiet, "No summary on stderr");
   cmd->callback([args] {
     if (!RunPlan(*args)) SetExitCode(kNoFoothold);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "foothold/common/error.h"
 #include "foothold/io/patch_json.h"
 
 namespace foothold {
@@ -54,6 +55,33 @@ nlohmann::json PlanToJson(const PlanResult& result, const FootholdSource& source
             {"time_s", result.stats.time_s},
             {"source_s", result.stats.source_s}}},
           {"steps", steps}};
+}
+
+nlohmann::json PlanViewJson(const nlohmann::json& plan, const nlohmann::json& map_patches) {
+  RequireValue(plan.is_object() && plan.contains("steps") && plan["steps"].is_array(), "plan",
+               plan.type_name(), "must be a plan file's object with a \"steps\" array");
+  RequireValue(map_patches.is_array(), "map_patches", map_patches.type_name(),
+               "must be an array of patch objects");
+  nlohmann::json patches = nlohmann::json::array();
+  for (nlohmann::json patch : map_patches) {
+    if (patch.is_object()) patch.erase("contact");
+    patches.push_back(std::move(patch));
+  }
+  for (const nlohmann::json& step : plan["steps"]) {
+    nlohmann::json entry = step.value("patch", nlohmann::json::object());
+    entry["contact"] = {{"pose", step.value("pose", nlohmann::json())},
+                        {"points_world", step.value("points_world", nlohmann::json::array())},
+                        {"type", step.value("type", nlohmann::json())}};
+    entry["side"] = step.value("side", nlohmann::json());
+    entry["step"] = step.value("index", nlohmann::json());
+    for (const char* key : {"start", "score", "cost", "positive_residual", "risky"}) {
+      if (step.contains(key)) entry[key] = step[key];
+    }
+    patches.push_back(std::move(entry));
+  }
+  return {{"foot", plan.value("foot", nlohmann::json())},
+          {"up", plan.value("up", nlohmann::json())},
+          {"patches", patches}};
 }
 
 }  // namespace foothold

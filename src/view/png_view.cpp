@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -25,8 +26,34 @@ constexpr internal::Rgb kPatchRed{212, 42, 30};
 constexpr internal::Rgb kPatchEdge{110, 13, 7};
 constexpr internal::Rgb kSoleGreen{34, 170, 58};
 constexpr internal::Rgb kSoleEdge{11, 90, 25};
+constexpr internal::Rgb kLeftBlue{47, 111, 223};     // a plan's left-foot soles
+constexpr internal::Rgb kRightOrange{240, 140, 30};  // a plan's right-foot soles
+constexpr internal::Rgb kLabelWhite{255, 255, 255};
 constexpr internal::Rgb kPointYellow{255, 212, 0};
 constexpr internal::Rgb kPointEdge{60, 50, 0};
+
+// The digits 0-9 as 3 x 5 bitmaps, a row of 3 bits (most significant: left) each.
+constexpr std::uint8_t kDigits[10][5] = {
+    {7, 5, 5, 5, 7}, {2, 6, 2, 2, 7}, {7, 1, 7, 4, 7}, {7, 1, 7, 1, 7}, {5, 5, 7, 1, 1},
+    {7, 4, 7, 1, 7}, {7, 4, 7, 5, 7}, {7, 1, 1, 1, 1}, {7, 5, 7, 5, 7}, {7, 5, 7, 1, 7}};
+
+// A plan step's number, white on a disc of `color` centred at (x, y) px, over everything.
+void DrawNumber(internal::Raster& raster, double x, double y, int number, double cell_px,
+                internal::Rgb color) {
+  const std::string text = std::to_string(number);
+  const double w = (4.0 * static_cast<double>(text.size()) - 1.0) * cell_px;
+  raster.Disc(x, y, 0.5 * w + 2.0 * cell_px, color);
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    const int d = text[k] - '0';
+    for (int row = 0; row < 5; ++row) {
+      for (int col = 0; col < 3; ++col) {
+        if (((kDigits[d][row] >> (2 - col)) & 1) == 0) continue;
+        raster.Disc(x - 0.5 * w + (4.0 * static_cast<double>(k) + col + 0.5) * cell_px,
+                    y + (row - 2.0) * cell_px, 0.62 * cell_px, kLabelWhite);
+      }
+    }
+  }
+}
 
 /// The height ramp (dark blue to yellow, cividis-like), s in [0, 1].
 internal::Rgb Ramp(double s) {
@@ -240,8 +267,14 @@ void WritePngView(const std::filesystem::path& path, const PointCloud& cloud,
     }
   }
 
-  // Patches, then soles, then (over everything) contact points.
+  // Patches, then soles, then (over everything) contact points and step numbers.
   std::vector<Eigen::Vector3d> contact_points;
+  struct Label {
+    Eigen::Vector3d p_W;
+    int number;
+    internal::Rgb color;
+  };
+  std::vector<Label> labels;
   for (std::size_t i = 0; i < patches.size(); ++i) {
     if (patches[i]) {
       const internal::WorldMesh mesh = internal::PatchMesh(*patches[i], lift);
@@ -249,19 +282,38 @@ void WritePngView(const std::filesystem::path& path, const PointCloud& cloud,
       painter.Outline(mesh, kPatchEdge);
     }
     const std::optional<Pose> X_WF = internal::ContactPose(entries[i]);
+    // A plan's steps carry their foot ("side") and number ("step").
+    const nlohmann::json& entry = entries[i];
+    const std::string side =
+        entry.is_object() && entry.contains("side") && entry["side"].is_string()
+            ? entry["side"].get<std::string>()
+            : "";
+    const internal::Rgb sole_color = side == "left"    ? kLeftBlue
+                                     : side == "right" ? kRightOrange
+                                                       : kSoleGreen;
     if (X_WF && foot.type == internal::FootSpec::Type::kRectangle) {
       const internal::WorldMesh sole = internal::SoleMesh(foot, *X_WF, 1.5 * lift);
-      painter.Mesh(sole, kSoleGreen, false);
+      painter.Mesh(sole, sole_color, false);
       painter.Outline(sole, kSoleEdge);
     } else if (X_WF && foot.type == internal::FootSpec::Type::kSphere) {
       const Eigen::Vector3d center =
           X_WF->ToWorld(Eigen::Vector3d(0.0, 0.0, foot.radius_m + 1.5 * lift));
-      painter.Mesh(SphereMesh(center, foot.radius_m), kSoleGreen, true);
+      painter.Mesh(SphereMesh(center, foot.radius_m), sole_color, true);
+    }
+    if (X_WF && entry.is_object() && entry.contains("step") && entry["step"].is_number_integer() &&
+        entry["step"].get<int>() >= 0) {
+      labels.push_back({X_WF->ToWorld(Eigen::Vector3d(0.0, 0.0, 6.0 * lift)),
+                        entry["step"].get<int>(), sole_color});
     }
     for (const Eigen::Vector3d& p : internal::ContactPoints(entries[i]))
       contact_points.push_back(p);
   }
   for (const Eigen::Vector3d& p : contact_points) painter.Dot(p, 2.5 * kSupersample);
+  for (const Label& label : labels) {
+    if (const auto p = camera.Project(label.p_W, near)) {
+      DrawNumber(raster, p->x(), p->y(), label.number, 2.5 * kSupersample, label.color);
+    }
+  }
 
   internal::WritePngRgb(path, width, height, raster.Downsampled(kSupersample));
 }

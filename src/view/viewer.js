@@ -14,6 +14,8 @@
   const PATCH_RGB = 0xd42a1e;     // patches: red
   const SELECTED_RGB = 0xff8c1a;  // the clicked patch: orange
   const SOLE_RGB = 0x22aa3a;      // contact soles: green
+  const LEFT_RGB = 0x2f6fdf;      // a plan's left-foot soles: blue
+  const RIGHT_RGB = 0xf08c1e;     // a plan's right-foot soles: orange
   const POINT_RGB = 0xffd400;     // contact points: yellow
   // Height colours (a cividis-like ramp, dark blue to yellow: never red or green).
   const RAMP = [[0, 34, 78], [61, 77, 110], [124, 123, 120], [188, 175, 111], [254, 232, 56]];
@@ -192,15 +194,15 @@
 
   // The sole in the contact pose's frame F: a rectangle in F's xy plane, or a sphere whose lowest
   // point (along -z_F) is F's origin.
-  function soleObject(foot, pose, lift) {
+  function soleObject(foot, pose, lift, color) {
     const X = poseMatrix(pose.r, pose.t);
     const material = new THREE.MeshBasicMaterial({
-      color: SOLE_RGB, side: THREE.DoubleSide,
+      color: color, side: THREE.DoubleSide,
       polygonOffset: true, polygonOffsetFactor: -2, polygonOffsetUnits: -4});
     const group = new THREE.Group();
     if (foot.type === 'sphere') {
       const sphere = new THREE.Mesh(new THREE.SphereGeometry(foot.radius, 32, 16),
-                                    new THREE.MeshLambertMaterial({color: SOLE_RGB}));
+                                    new THREE.MeshLambertMaterial({color: color}));
       sphere.position.set(0, 0, foot.radius + lift);
       group.add(sphere);
     } else {
@@ -222,6 +224,29 @@
     }
     group.applyMatrix4(X);
     return group;
+  }
+
+  // A plan step's number: a text sprite of constant screen size above the sole.
+  function stepLabel(text, pose, lift, color) {
+    const canvas = document.createElement('canvas');
+    canvas.width = 64;
+    canvas.height = 64;
+    const g = canvas.getContext('2d');
+    g.fillStyle = '#' + color.toString(16).padStart(6, '0');
+    g.beginPath();
+    g.arc(32, 32, 30, 0, 2 * Math.PI);
+    g.fill();
+    g.fillStyle = '#ffffff';
+    g.font = 'bold 34px sans-serif';
+    g.textAlign = 'center';
+    g.textBaseline = 'middle';
+    g.fillText(text, 32, 34);
+    const sprite = new THREE.Sprite(new THREE.SpriteMaterial(
+        {map: new THREE.CanvasTexture(canvas), depthTest: false, sizeAttenuation: false}));
+    sprite.scale.set(0.04, 0.04, 1);
+    const X = poseMatrix(pose.r, pose.t);
+    sprite.position.set(0, 0, 6 * lift).applyMatrix4(X);
+    return sprite;
   }
 
   function formatNumber(x) {
@@ -360,7 +385,13 @@
         ++contacts;
         const pose = contact.pose;
         if (foot && pose && isNumberArray(pose.r, 3) && isNumberArray(pose.t, 3)) {
-          scene.add(soleObject(foot, pose, 1.5 * lift));
+          // A plan's steps carry their foot ("side") and number ("step").
+          const color = patch.side === 'left' ? LEFT_RGB : patch.side === 'right' ? RIGHT_RGB
+                                                                                    : SOLE_RGB;
+          scene.add(soleObject(foot, pose, 1.5 * lift, color));
+          if (Number.isInteger(patch.step)) {
+            scene.add(stepLabel(String(patch.step), pose, lift, color));
+          }
         }
         if (Array.isArray(contact.points_world)) {
           const pts = contact.points_world.filter(function (p) { return isNumberArray(p, 3); });

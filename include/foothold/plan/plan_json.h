@@ -24,4 +24,11 @@ namespace foothold {
 nlohmann::json PlanToJson(const PlanResult& result, const FootholdSource& source,
                           const PlanRequest& request);
 
+/// The map JSON of the HTML and PNG views (html_view.h) for a plan file's JSON `plan`: its foot
+/// and up, the patches of `map_patches` (a map file's "patches", or an empty array) drawn
+/// without their contacts, then each step's patch with its sole ("contact": pose, points,
+/// type), its "side" and its number "step".
+/// @throws std::invalid_argument if plan has no "steps" array or map_patches is not an array.
+nlohmann::json PlanViewJson(const nlohmann::json& plan, const nlohmann::json& map_patches);
+
 }  // namespace foothold

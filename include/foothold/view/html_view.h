@@ -20,6 +20,9 @@
 //                 "t": [x, y, z] (X_WL translation),
 //                 "contact": {"pose": {"r": [...], "t": [...]} (X_WF, the sole frame),
 //                             "points_world": [[x, y, z], ...], "type": ...},
+//                 "side": "left" | "right"   (a footstep plan's step: its sole in blue or
+//                                              orange instead of green),
+//                 "step": n                    (and its number, shown over the sole),
 //                 ... any other fields (residual, score, yaw intervals ...): shown on click}]}
 // Patches whose parameters are missing or invalid are left out of the drawing (the page counts
 // them); the page never fails on them.

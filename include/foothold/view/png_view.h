@@ -12,7 +12,9 @@
 //    boundary, lifted by 0.8% of the bounds' diagonal along its normals so that the noisy
 //    points under it do not hide it;
 //  - each contact's sole in green (a rectangle in the contact pose's xy plane, or a sphere
-//    resting on the pose's origin) and its contact points as yellow dots.
+//    resting on the pose's origin) and its contact points as yellow dots; a footstep plan's
+//    steps (entries with "side" and "step", html_view.h) in blue (left) or orange (right), each
+//    numbered over its sole.
 // Patches and contacts whose fields are missing or invalid are left out. The picture is
 // rendered at twice the size and box-filtered down (anti-aliasing).
 #pragma once
