@@ -712,3 +712,47 @@ def write_map_file(path: _Path, result: PipelineResult, foot: Foot) -> None: ...
 def write_png_view(path: _Path, cloud: PointCloud, map: Optional[_Json] = None,
                    width: int = 960, height: int = 720) -> None: ...
 def write_html_view(path: _Path, cloud: PointCloud, map: Optional[_Json] = None) -> None: ...
+
+# ---- footstep plans ----
+class StepCost:
+    def __init__(self) -> None: ...
+    distance_weight: float
+    step_cost: float
+    height_weight: float
+    yaw_weight: float
+    score_weight: float
+
+class RobotModel:
+    def __init__(self) -> None: ...
+    foot: str
+    stance_width_m: float
+    max_forward_m: float
+    max_backward_m: float
+    min_width_m: float
+    max_width_m: float
+    max_step_up_m: float
+    max_step_down_m: float
+    max_yaw_change_deg: float
+    min_sole_gap_m: float
+    swing_clearance_m: float
+    cost: StepCost
+    def validate(self) -> None: ...
+    def to_yaml(self) -> str: ...
+
+def parse_robot_model(text: str, source: str = "robot") -> RobotModel: ...
+def read_robot_model(path: _Path) -> RobotModel: ...
+
+class PlannerOptions:
+    def __init__(self) -> None: ...
+    goal_tolerance_m: float
+    goal_yaw_tolerance_deg: float
+    heuristic_weight: float
+    max_expansions: int
+    action_spacing_m: float
+    action_yaw_step_deg: float
+    def validate(self) -> None: ...
+
+def plan_footsteps(terrain: Union[PatchMap, _Cloud], foot: Foot, start: _Vec3,
+                   goal: Sequence[float], robot: Optional[RobotModel] = None,
+                   options: PlannerOptions = ..., pipeline_options: PipelineOptions = ...,
+                   start_z: Optional[float] = None, goal_z: float = 0.0) -> dict[str, Any]: ...

@@ -14,5 +14,6 @@ void BindContact(pybind11::module_& m);   // bind_contact.cpp: feet and the cont
 void BindMap(pybind11::module_& m);       // bind_map.cpp: PatchMap
 void BindPipeline(pybind11::module_& m);  // bind_pipeline.cpp: options, config, seed fits, runs
 void BindView(pybind11::module_& m);      // bind_view.cpp: PNG and HTML pictures
+void BindPlan(pybind11::module_& m);      // bind_plan.cpp: robot model, footstep plans
 
 }  // namespace foothold::python

@@ -27,4 +27,5 @@ PYBIND11_MODULE(_foothold, m) {
   foothold::python::BindMap(m);
   foothold::python::BindPipeline(m);
   foothold::python::BindView(m);
+  foothold::python::BindPlan(m);
 }
