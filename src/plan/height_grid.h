@@ -31,9 +31,10 @@ class HeightGrid {
   double MaxAlong(const Eigen::Vector2d& a_G, const Eigen::Vector2d& b_G,
                   double half_width_m) const;
 
-  /// Calls visit(g_G, height_m) for every point within radius_m (ground distance) of g_G.
+  /// Calls visit(g_G, height_m) for the highest point of each cell within radius_m (ground
+  /// distance of the point) of g_G.
   template <typename Visit>
-  void ForEachNear(const Eigen::Vector2d& g_G, double radius_m, Visit visit) const {
+  void ForEachCellTop(const Eigen::Vector2d& g_G, double radius_m, Visit visit) const {
     const double r2 = radius_m * radius_m;
     for (std::int64_t i = Coord(g_G.x() - radius_m); i <= Coord(g_G.x() + radius_m); ++i) {
       for (std::int64_t j = Coord(g_G.y() - radius_m); j <= Coord(g_G.y() + radius_m); ++j) {
@@ -41,7 +42,9 @@ class HeightGrid {
         if (it == cells_.end()) continue;
         for (const Entry& e : it->second) {
           const Eigen::Vector2d g = e.g.cast<double>();
-          if ((g - g_G).squaredNorm() <= r2) visit(g, static_cast<double>(e.height));
+          if ((g - g_G).squaredNorm() > r2) continue;
+          visit(g, static_cast<double>(e.height));
+          break;  // highest first
         }
       }
     }

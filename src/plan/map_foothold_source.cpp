@@ -71,7 +71,7 @@ class MapFootholdSource final : public FootholdSource {
   static std::vector<Eigen::Vector3f> TerrainSamples(const PatchMap& map, double cell_m) {
     std::vector<Eigen::Vector3f> samples;
     for (const MapPatch& entry : map.patches()) {
-      for (const Eigen::Vector3d& p : SampleGrid(entry.record.patch, 0.5 * cell_m)) {
+      for (const Eigen::Vector3d& p : SampleGrid(entry.record.patch, cell_m)) {
         samples.push_back(p.cast<float>());
       }
     }
@@ -100,19 +100,20 @@ class MapFootholdSource final : public FootholdSource {
   }
 
   // Whether no surface of the map rises more than kBumpTolerance_m above the sole at X_WS inside
-  // its footprint. The map's own positive residual and footprint checks were made at the map's
-  // yaw; a sole turned to another yaw covers other ground (a rock beside the patch), which the
-  // map's patches, sampled on the terrain grid, still show.
+  // its footprint (tested on the highest sample of each terrain cell). The map's own positive
+  // residual and footprint checks were made at the map's yaw; a sole turned to another yaw covers
+  // other ground (a rock beside the patch), which the map's patches, sampled on the terrain grid,
+  // still show.
   bool FootprintClear(const Pose& X_WS) const {
     bool clear = true;
-    terrain_.ForEachNear(ground_.Ground(X_WS.t()), foot_.FootprintRadius(),
-                         [&](const Eigen::Vector2d& g, double h) {
-                           if (!clear) return;
-                           const Eigen::Vector3d p_S = X_WS.ToLocal(ground_.Point(g, h));
-                           if (p_S.z() > kBumpTolerance_m && foot_.InFootprint(p_S.head<2>())) {
-                             clear = false;
-                           }
-                         });
+    terrain_.ForEachCellTop(ground_.Ground(X_WS.t()), foot_.FootprintRadius(),
+                            [&](const Eigen::Vector2d& g, double h) {
+                              if (!clear) return;
+                              const Eigen::Vector3d p_S = X_WS.ToLocal(ground_.Point(g, h));
+                              if (p_S.z() > kBumpTolerance_m && foot_.InFootprint(p_S.head<2>())) {
+                                clear = false;
+                              }
+                            });
     return clear;
   }
 
