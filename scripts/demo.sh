@@ -37,4 +37,7 @@ for p in best:
 PY
 echo "== the stable footholds against the scene's truth: truly safe? how much seen ground covered?"
 "$cli" evaluate "$out/map.json" --truth "$out/scene_truth.json" --json "$out/evaluation.json"
-echo "wrote $out/map.json, $out/map.html (open it in a browser) and $out/map.png"
+echo "== a footstep plan across the scene for the default robot (docs/planner.md)"
+"$cli" plan "$out/scene.pcd" --start 0.55,-0.25,0 --start-z 0 --goal 2.2,-0.1 \
+  --out "$out/plan.json" --view "$out/plan.html" --png "$out/plan.png"
+echo "wrote $out/map.json, $out/map.html (open it in a browser), $out/map.png and $out/plan.{json,html,png}"
