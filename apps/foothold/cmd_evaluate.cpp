@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -29,15 +30,6 @@ struct EvaluateArgs {
   double coverage_distance = 0.10;
 };
 
-Eigen::Vector3d Vector3At(const nlohmann::json& object, const char* key, const std::string& at) {
-  const auto it = object.is_object() ? object.find(key) : object.end();
-  if (it == object.end() || !it->is_array() || it->size() != 3 || !(*it)[0].is_number() ||
-      !(*it)[1].is_number() || !(*it)[2].is_number()) {
-    throw std::invalid_argument(at + "." + key + ": must be an array of 3 numbers");
-  }
-  return {(*it)[0].get<double>(), (*it)[1].get<double>(), (*it)[2].get<double>()};
-}
-
 // The sole claims of a map file: each foothold's contact pose and stable flag.
 std::vector<SoleClaim> Claims(const MapFile& file, const std::string& path) {
   const std::unique_ptr<Foot> foot = ParseFoot(file.foot);
@@ -48,17 +40,14 @@ std::vector<SoleClaim> Claims(const MapFile& file, const std::string& path) {
   }
   std::vector<SoleClaim> claims;
   for (std::size_t i = 0; i < file.map.patches().size(); ++i) {
-    const nlohmann::json& extra = file.map.patches()[i].record.extra;
-    const std::string at = path + ": patches[" + std::to_string(i) + "].contact";
-    const auto contact = extra.find("contact");
-    if (contact == extra.end() || !contact->is_object() || !contact->contains("pose") ||
-        !contact->contains("stable") || !(*contact)["stable"].is_boolean()) {
-      throw std::invalid_argument(at + ": must be a contact object with pose and stable");
+    const std::optional<ContactAnalysis>& analysis = file.map.patches()[i].contact;
+    if (!analysis || !analysis->contact) {
+      throw std::invalid_argument(path + ": patches[" + std::to_string(i) +
+                                  "].contact: must be a contact object with pose and stable");
     }
-    const nlohmann::json& pose = (*contact)["pose"];
-    const Pose X_WS(Vector3At(pose, "r", at + ".pose"), Vector3At(pose, "t", at + ".pose"));
-    claims.push_back({X_WS, Eigen::Vector2d(rect->length_m() / 2, rect->width_m() / 2),
-                      (*contact)["stable"].get<bool>()});
+    const Contact& contact = *analysis->contact;
+    claims.push_back(
+        {contact.X_WS, Eigen::Vector2d(rect->length_m() / 2, rect->width_m() / 2), contact.stable});
   }
   return claims;
 }

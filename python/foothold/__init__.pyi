@@ -3,7 +3,7 @@
 # and that every name declared here exists.
 import enum
 import os
-from typing import Any, Optional, Sequence, Tuple, Union
+from typing import Any, Optional, Sequence, Tuple, Union, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -345,6 +345,22 @@ class PatchFit:
     coverage: float
     curvature_extent: float
 
+class FitSummary:
+    seed_W: _F64
+    num_points: int
+    rejection: PatchRejection
+    @property
+    def accepted(self) -> bool: ...
+    rejected_value: float
+    rejected_threshold: float
+    message: str
+    rms_distance_m: float
+    coverage: float
+    curvature_extent: float
+    status: FitStatus
+    iterations: int
+    covariance: Optional[_F64]
+
 class CoverageResult:
     coverage: float
     cells: int
@@ -520,12 +536,29 @@ def yaw_in_intervals(intervals: Sequence[YawInterval], yaw: float,
 
 # ---- map ----
 class MapPatch:
+    @overload
+    def __init__(self, patch: Patch, p_W: _Vec3, heading_W: _Vec3, score: float) -> None: ...
+    @overload
     def __init__(self, record: PatchRecord, p_W: _Vec3, heading_W: _Vec3,
                  score: float) -> None: ...
-    record: PatchRecord
+    patch: Patch
     p_W: _F64
     heading_W: _F64
     score: float
+    @property
+    def fit(self) -> Optional[FitSummary]: ...
+    @property
+    def contact(self) -> Optional[ContactAnalysis]: ...
+    @property
+    def slope_rad(self) -> Optional[float]: ...
+    @property
+    def noise_sigma_m(self) -> Optional[float]: ...
+    @property
+    def footprint(self) -> Optional[FootprintCheck]: ...
+    @property
+    def score_terms(self) -> Optional[FootholdScore]: ...
+    extra: dict[str, Any]
+    def to_json(self) -> dict[str, Any]: ...
 
 class PatchMap:
     def __init__(self, up_W: _Vec3, cell_size_m: float) -> None: ...

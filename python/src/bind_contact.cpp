@@ -15,6 +15,7 @@
 #include "foothold/contact/contact_set.h"
 #include "foothold/contact/foot.h"
 #include "foothold/contact/foot_factory.h"
+#include "foothold/contact/footprint_check.h"
 #include "foothold/contact/positive_residual.h"
 #include "foothold/contact/rectangular_foot.h"
 #include "foothold/contact/spherical_foot.h"
@@ -114,6 +115,19 @@ void BindResults(py::module_& m) {
       .def_readonly("stable", &Contact::stable, "The foot type's stability rule on `support`.")
       .def_readonly("residual", &Contact::residual,
                     "The positive residual; None when no cloud was given.");
+  py::class_<FootprintCheck>(m, "FootprintCheck",
+                             "The sole's footprint against the cloud, in cells of about "
+                             "PipelineOptions.footprint_cell_m.")
+      .def_readonly("cells", &FootprintCheck::cells, "Footprint cells.")
+      .def_readonly("unseen", &FootprintCheck::unseen,
+                    "Cells without a cloud point within reach of the sole.")
+      .def_readonly("supported", &FootprintCheck::supported,
+                    "Cells with a point within the support distance of the sole.")
+      .def_readonly("centre_supported", &FootprintCheck::centre_supported,
+                    "Whether the sole centre is inside the supported cells' hull.")
+      .def_readonly("points_high", &FootprintCheck::points_high,
+                    "Points over the footprint higher than the bump height above the sole.");
+
   py::class_<ContactAnalysis>(m, "ContactAnalysis", "The contact analysis of a foot on a patch.")
       .def_readonly("contained", &ContactAnalysis::contained,
                     "Whether the footprint fits inside the boundary at some yaw.")

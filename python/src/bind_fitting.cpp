@@ -8,6 +8,7 @@
 #include "convert.h"
 #include "foothold/fitting/coverage.h"
 #include "foothold/fitting/fit_options.h"
+#include "foothold/fitting/fit_summary.h"
 #include "foothold/fitting/levenberg_marquardt.h"
 #include "foothold/fitting/neighborhood.h"
 #include "foothold/fitting/normals.h"
@@ -186,6 +187,24 @@ void BindResults(py::module_& m) {
       .def_readonly("coverage", &PatchFit::coverage, "In [0, 1]; NaN when not reached.")
       .def_readonly("curvature_extent", &PatchFit::curvature_extent,
                     "max |k| r; NaN when not reached.");
+
+  py::class_<FitSummary>(m, "FitSummary",
+                         "What a fit at a seed records besides its patch (the fit JSON's fields).")
+      .def_readonly("seed_W", &FitSummary::seed_W, "The neighborhood's centre (m, W).")
+      .def_readonly("num_points", &FitSummary::num_points,
+                    "Valid cloud points in the neighborhood.")
+      .def_readonly("rejection", &FitSummary::rejection)
+      .def_property_readonly("accepted", &FitSummary::accepted)
+      .def_readonly("rejected_value", &FitSummary::rejected_value)
+      .def_readonly("rejected_threshold", &FitSummary::rejected_threshold)
+      .def_readonly("message", &FitSummary::message)
+      .def_readonly("rms_distance_m", &FitSummary::rms_distance_m)
+      .def_readonly("coverage", &FitSummary::coverage)
+      .def_readonly("curvature_extent", &FitSummary::curvature_extent)
+      .def_readonly("status", &FitSummary::status, "The surface fit's status.")
+      .def_readonly("iterations", &FitSummary::iterations)
+      .def_readonly("covariance", &FitSummary::covariance,
+                    "The 8 x 8 covariance of the surface fit; None when it has none.");
 
   py::class_<CoverageResult>(m, "CoverageResult", "The counts behind a coverage value.")
       .def_readonly("coverage", &CoverageResult::coverage)

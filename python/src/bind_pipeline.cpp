@@ -17,11 +17,11 @@
 #include "foothold/fitting/seed_fit.h"
 #include "foothold/io/fit_json.h"
 #include "foothold/io/point_cloud.h"
+#include "foothold/map/score.h"
 #include "foothold/pipeline/config.h"
 #include "foothold/pipeline/map_file.h"
 #include "foothold/pipeline/pipeline.h"
 #include "foothold/pipeline/pipeline_options.h"
-#include "foothold/pipeline/score.h"
 
 namespace foothold::python {
 namespace {
@@ -75,6 +75,15 @@ void BindOptions(py::module_& m) {
                      "f_stab of an unstable contact, in [0, 1] (0.1).")
       .def("validate", &ScoreOptions::Validate,
            "Raises ValueError naming the option, its value and the rule it breaks.");
+
+  m.def("score_foothold", &ScoreFoothold, py::arg("positive_residual_m"), py::arg("stable"),
+        py::arg("margin_m"), py::arg("slope_rad"), py::arg("max_slope_rad"), py::arg("fit_rms_m"),
+        py::arg("max_residual_m"), py::arg("options") = ScoreOptions{},
+        "The score of a contact (docs/pipeline.md): f_pr = 1 / (1 + (e_pr / s_pr)^2), f_stab = "
+        "0.5 + 0.5 min(1, max(0, margin) / s_m) when stable (unstable_factor when not), f_slope "
+        "= 1 - 0.5 slope / max_slope, f_fit = 1 - 0.5 min(1, rms / max_residual). Values out of "
+        "their range are clamped. Raises ValueError if an input is not finite, max_slope_rad or "
+        "max_residual_m is not > 0, or options are invalid.");
 
   m.attr("DEFAULT_PIPELINE_MAX_POINTS") = kDefaultPipelineMaxPoints;
   m.def("default_pipeline_fit_options", &DefaultPipelineFitOptions,
@@ -282,34 +291,6 @@ void BindResults(py::module_& m) {
       .value("no_contact", SeedOutcome::kNoContact,
              "The foot has no contact on the patch (ContactAnalysis.reason says why).");
 
-  py::class_<FootholdScore>(m, "FootholdScore", "The four factors of a score and their product.")
-      .def_readonly("positive_residual", &FootholdScore::positive_residual, "f_pr")
-      .def_readonly("stability", &FootholdScore::stability, "f_stab")
-      .def_readonly("slope", &FootholdScore::slope, "f_slope")
-      .def_readonly("fit", &FootholdScore::fit, "f_fit")
-      .def_readonly("score", &FootholdScore::score, "The product, in (0, 1].");
-  m.def("score_foothold", &ScoreFoothold, py::arg("positive_residual_m"), py::arg("stable"),
-        py::arg("margin_m"), py::arg("slope_rad"), py::arg("max_slope_rad"), py::arg("fit_rms_m"),
-        py::arg("max_residual_m"), py::arg("options") = ScoreOptions{},
-        "The score of a contact (docs/pipeline.md): f_pr = 1 / (1 + (e_pr / s_pr)^2), f_stab = "
-        "0.5 + 0.5 min(1, max(0, margin) / s_m) when stable (unstable_factor when not), f_slope "
-        "= 1 - 0.5 slope / max_slope, f_fit = 1 - 0.5 min(1, rms / max_residual). Values out of "
-        "their range are clamped. Raises ValueError if an input is not finite, max_slope_rad or "
-        "max_residual_m is not > 0, or options are invalid.");
-
-  py::class_<FootprintCheck>(m, "FootprintCheck",
-                             "The sole's footprint against the cloud, in cells of about "
-                             "PipelineOptions.footprint_cell_m.")
-      .def_readonly("cells", &FootprintCheck::cells, "Footprint cells.")
-      .def_readonly("unseen", &FootprintCheck::unseen,
-                    "Cells without a cloud point within reach of the sole.")
-      .def_readonly("supported", &FootprintCheck::supported,
-                    "Cells with a point within the support distance of the sole.")
-      .def_readonly("centre_supported", &FootprintCheck::centre_supported,
-                    "Whether the sole centre is inside the supported cells' hull.")
-      .def_readonly("points_high", &FootprintCheck::points_high,
-                    "Points over the footprint higher than the bump height above the sole.");
-
   py::enum_<UpSource>(m, "UpSource", "How the up of a run was found.")
       .value("given", UpSource::kGiven)
       .value("viewpoint", UpSource::kViewpoint)
@@ -365,9 +346,8 @@ void BindResults(py::module_& m) {
 
   py::class_<PipelineResult>(m, "PipelineResult", "What run_pipeline returns.")
       .def_readonly("map", &PipelineResult::map,
-                    "The footholds. Each record is the fit JSON plus 'contained', "
-                    "'yaw_intervals' (rad), 'contact' (positive residual included), 'slope' "
-                    "(rad), 'score' and 'score_terms'.")
+                    "The footholds, each with its fit, contact analysis (positive residual "
+                    "included), slope, noise sigma, footprint check and score terms.")
       .def_readonly("seeds", &PipelineResult::seeds, "One per seed, in seed order (a list).")
       .def_readonly("radius_m", &PipelineResult::radius_m, "The neighborhood radius used (m).")
       .def_readonly("up", &PipelineResult::up, "The up used, and how it was found.")

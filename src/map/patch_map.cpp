@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "foothold/common/error.h"
+#include "foothold/map/map_json.h"
 
 namespace foothold {
 namespace {
@@ -166,11 +167,12 @@ std::optional<std::size_t> PatchMap::BestNear(const Eigen::Vector3d& target_W,
 
 nlohmann::json PatchMap::ToJson() const {
   nlohmann::json patches = nlohmann::json::array();
-  for (const MapPatch& p : patches_) {
-    nlohmann::json j = PatchRecordToJson(p.record);
-    j["score"] = p.score;
-    j["foothold"] = {{"p", VectorToJson(p.p_W)}, {"heading", VectorToJson(p.heading_W)}};
-    patches.push_back(std::move(j));
+  for (std::size_t i = 0; i < patches_.size(); ++i) {
+    try {
+      patches.push_back(MapPatchToJson(patches_[i]));
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("patches[" + std::to_string(i) + "]." + e.what());
+    }
   }
   return {{"up", VectorToJson(up_W_)}, {"cell_size", cell_size_m_}, {"patches", patches}};
 }
@@ -188,21 +190,7 @@ PatchMap PatchMap::FromJson(const nlohmann::json& json) {
   const nlohmann::json& patches = json["patches"];
   for (std::size_t i = 0; i < patches.size(); ++i) {
     const std::string path = "patches[" + std::to_string(i) + "]";
-    MapPatch p{PatchRecordFromJson(patches[i], path)};
-    nlohmann::json& extra = p.record.extra;
-    if (!extra.contains("score") || !extra["score"].is_number()) {
-      ThrowInvalid(path + ".score", extra.value("score", nlohmann::json()).dump(),
-                   "must be a number");
-    }
-    p.score = extra["score"].get<double>();
-    if (!extra.contains("foothold") || !extra["foothold"].is_object()) {
-      ThrowInvalid(path + ".foothold", "missing", "must be {\"p\": [...], \"heading\": [...]}");
-    }
-    p.p_W = VectorFromJson(extra["foothold"].value("p", nlohmann::json()), path + ".foothold.p");
-    p.heading_W = VectorFromJson(extra["foothold"].value("heading", nlohmann::json()),
-                                 path + ".foothold.heading");
-    extra.erase("score");
-    extra.erase("foothold");
+    MapPatch p = MapPatchFromJson(patches[i], path);
     // A saved map holds one foothold per cell, so inserting them again keeps every one.
     map.Insert(std::move(p));
   }

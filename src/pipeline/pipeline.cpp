@@ -12,11 +12,9 @@
 
 #include "common/parallel_for.h"
 #include "foothold/common/error.h"
-#include "foothold/contact/contact_json.h"
+#include "foothold/fitting/fit_summary.h"
 #include "foothold/fitting/neighborhood.h"
 #include "foothold/fitting/seeds.h"
-#include "foothold/io/fit_json.h"
-#include "foothold/io/patch_json.h"
 #include "geometry/hull_contains_origin.h"
 
 namespace foothold {
@@ -308,33 +306,16 @@ void AnalyzeSeed(const PointCloud& cloud, const NeighborhoodIndex& index, const 
   out->contact = std::move(analysis);
 }
 
-nlohmann::json ScoreTermsToJson(const FootholdScore& s) {
-  return {{"positive_residual", s.positive_residual},
-          {"stability", s.stability},
-          {"slope", s.slope},
-          {"fit", s.fit}};
-}
-
-// The map entry of a foothold (map_file.h).
+// The map entry of a foothold.
 MapPatch MakeMapPatch(const SeedResult& seed) {
-  MapPatch p{PatchRecordFromJson(SeedFitToJson(seed.fit))};
-  const nlohmann::json contact = ContactToJson(*seed.contact);
-  nlohmann::json& extra = p.record.extra;
-  extra["contained"] = contact["contained"];
-  extra["yaw_intervals"] = contact["yaw_intervals"];
-  extra["contact"] = contact["contact"];
-  extra["slope"] = seed.slope_rad;
-  extra["score_terms"] = ScoreTermsToJson(*seed.score);
-  extra["noise_sigma"] = seed.noise_sigma_m;
-  extra["footprint"] = {{"cells", seed.footprint.cells},
-                        {"unseen", seed.footprint.unseen},
-                        {"supported", seed.footprint.supported},
-                        {"centre_supported", seed.footprint.centre_supported},
-                        {"points_high", seed.footprint.points_high}};
   const Pose& X_WS = seed.contact->contact->X_WS;
-  p.p_W = X_WS.t();
-  p.heading_W = X_WS.R().col(0);
-  p.score = seed.score->score;
+  MapPatch p{*seed.fit.fit.patch, X_WS.t(), X_WS.R().col(0), seed.score->score};
+  p.fit = SummarizeFit(seed.fit);
+  p.contact = *seed.contact;
+  p.slope_rad = seed.slope_rad;
+  p.noise_sigma_m = seed.noise_sigma_m;
+  p.footprint = seed.footprint;
+  p.score_terms = *seed.score;
   return p;
 }
 

@@ -3,6 +3,8 @@
 #include "foothold/io/fit_json.h"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -93,6 +95,51 @@ TEST(SeedFitToJson, AFitWithoutAPatchHasNoPatchFields) {
   EXPECT_EQ(j["rejected_by"]["test"], "too_few_points");
   EXPECT_EQ(j["rejected_by"]["value"], 2);
   EXPECT_EQ(j["rejected_by"]["threshold"], 10);
+}
+
+TEST(FitSummaryJson, WriteReadWriteIsIdentical) {
+  FitOptions options;
+  options.viewpoint_W = {0.0, 0.0, 1.0};
+  FitOptions strict = options;
+  strict.max_residual_m = 1e-5;
+  for (const SeedFit& seed_fit : {FitOf(Bowl(1e-4), options), FitOf(Bowl(1e-4), strict),
+                                  FitOf({{0, 0, 0}, {1, 0, 0}}, FitOptions{})}) {
+    const nlohmann::json j = FitSummaryToJson(SummarizeFit(seed_fit));
+    const FitSummary back = FitSummaryFromJson(nlohmann::json::parse(j.dump()));
+    EXPECT_EQ(FitSummaryToJson(back).dump(), j.dump());
+    EXPECT_EQ(back.rejection, seed_fit.fit.rejection);
+    EXPECT_EQ(back.status, seed_fit.fit.surface.status);
+    EXPECT_EQ(back.covariance.has_value(), seed_fit.fit.surface.has_covariance);
+    for (const auto& [key, value] : j.items()) EXPECT_TRUE(IsFitSummaryField(key)) << key;
+  }
+}
+
+TEST(FitSummaryJson, BadFieldsThrowNamingThem) {
+  FitOptions options;
+  options.viewpoint_W = {0.0, 0.0, 1.0};
+  const nlohmann::json good = SeedFitToJson(FitOf(Bowl(1e-4), options));
+  const auto message = [](const nlohmann::json& j) {
+    try {
+      FitSummaryFromJson(j, "patches[1]");
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no exception)");
+  };
+  nlohmann::json j = good;
+  j["fit_status"] = "done";
+  EXPECT_NE(message(j).find("patches[1].fit_status = \"done\": must be one of"), std::string::npos)
+      << message(j);
+  j = good;
+  j["covariance"][2][5] = "x";
+  EXPECT_NE(message(j).find("patches[1].covariance[2][5] = \"x\""), std::string::npos)
+      << message(j);
+  j = good;
+  j.erase("num_points");
+  EXPECT_NE(message(j).find("patches[1].num_points = (missing)"), std::string::npos) << message(j);
+  j = good;
+  j["valid"] = false;
+  EXPECT_NE(message(j).find("patches[1].rejected_by = (missing)"), std::string::npos) << message(j);
 }
 
 }  // namespace

@@ -12,10 +12,10 @@ namespace foothold {
 namespace {
 
 MapPatch MakeFoothold(const Eigen::Vector3d& p_W, double score, const Eigen::Vector3d& heading_W) {
-  MapPatch m{PatchRecord{Patch(SurfaceType::kPlane, Eigen::Vector2d::Zero(), Boundary::Circle(0.1),
-                               Pose(Eigen::Vector3d::Zero(), p_W)),
-                         {{"id", 7}}},
+  MapPatch m{Patch(SurfaceType::kPlane, Eigen::Vector2d::Zero(), Boundary::Circle(0.1),
+                   Pose(Eigen::Vector3d::Zero(), p_W)),
              p_W, heading_W, score};
+  m.extra = {{"id", 7}};
   return m;
 }
 
@@ -126,7 +126,7 @@ TEST(PatchMap, JsonRoundTripKeepsEverything) {
     EXPECT_EQ(back.patches()[i].p_W, map.patches()[i].p_W);
     EXPECT_EQ(back.patches()[i].heading_W, map.patches()[i].heading_W);
     EXPECT_EQ(back.patches()[i].score, map.patches()[i].score);
-    EXPECT_EQ(back.patches()[i].record.extra, map.patches()[i].record.extra);
+    EXPECT_EQ(back.patches()[i].extra, map.patches()[i].extra);
   }
   EXPECT_EQ(back.ToJson(), map.ToJson());
 }

@@ -190,7 +190,8 @@ TEST_F(PipelineScene, SphereFootWorks) {
   EXPECT_NEAR(result.radius_m, 0.044, 1e-9);
   EXPECT_GT(result.map.patches().size(), 10u);
   for (const MapPatch& p : result.map.patches()) {
-    EXPECT_EQ(p.record.extra["contact"]["type"], "points");
+    ASSERT_TRUE(p.contact.has_value() && p.contact->contact.has_value());
+    EXPECT_EQ(p.contact->contact->set.type, ContactType::kPoints);
   }
 }
 

@@ -90,10 +90,10 @@ def test_steps_match_foothold_run(real_data, cli, tmp_path):
         record = result.map.patches[seed.map_index]
         assert record.score == seed.score.score
         score = seed.score
-        assert record.record.extra["score_terms"] == {
-            "positive_residual": score.positive_residual, "stability": score.stability,
-            "slope": score.slope, "fit": score.fit}
-        assert record.record.extra["slope"] == seed.slope_rad <= math.radians(35)
+        terms = record.score_terms
+        assert (terms.positive_residual, terms.stability, terms.slope, terms.fit) == (
+            score.positive_residual, score.stability, score.slope, score.fit)
+        assert record.slope_rad == seed.slope_rad <= math.radians(35)
         assert seed.contact.contact is not None and seed.contact.contact.residual is not None
     assert result.radius_m == foothold.neighborhood_radius_for_foot(0.20, 0.10)
     assert result.viewpoint_W.tolist() == STEPS_SENSOR

@@ -14,15 +14,50 @@
 //     "max_height" (m, null when no point is in the footprint), "residual_threshold" (m),
 //     "risky": bool},
 //  "reason": null | "why there is no contact"}
+//
+// and of a footprint check (footprint_check.h, the "footprint" of a map entry):
+//
+// {"cells": n, "unseen": n, "supported": n, "centre_supported": bool, "points_high": n}
+//
+// The readers give back what the writers wrote: writing what they read gives the same JSON. They
+// throw std::invalid_argument naming the field by its JSON path (`path` the path of the object
+// read, "" for the root), its value and the rule, e.g.
+// `patches[2].contact.pose.t[1] = "a": must be a number`.
 #pragma once
+
+#include <string_view>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "foothold/contact/contact_analysis.h"
+#include "foothold/contact/footprint_check.h"
+#include "foothold/contact/yaw_intervals.h"
 
 namespace foothold {
 
 /// The JSON form above.
 nlohmann::json ContactToJson(const ContactAnalysis& analysis);
+
+/// The contact object above (the "contact" of ContactToJson).
+nlohmann::json ContactToJson(const Contact& contact);
+/// The contact of a contact object. The lines' points and the isolated points are told apart by
+/// "lines" (the points of "points" after the lines' are the isolated ones; a surface contact's
+/// "points" are its outline). The support polygon's width_m and non_collinear, which the JSON
+/// does not hold, are computed again from its vertices.
+/// @throws std::invalid_argument naming the field for a missing field, a wrong type, a "points"
+///     that does not start with the lines' points, or a pose or polygon that is not finite.
+Contact ContactFromJson(const nlohmann::json& json, std::string_view path = "");
+
+/// [[lo, hi], ...] (rad).
+nlohmann::json YawIntervalsToJson(const std::vector<YawInterval>& intervals);
+/// @throws std::invalid_argument naming the field unless each entry is [lo, hi] with
+///     0 <= lo <= hi <= 2 pi.
+std::vector<YawInterval> YawIntervalsFromJson(const nlohmann::json& json, std::string_view path);
+
+/// The footprint check's object above.
+nlohmann::json FootprintCheckToJson(const FootprintCheck& check);
+/// @throws std::invalid_argument naming the field for a missing field or a wrong type.
+FootprintCheck FootprintCheckFromJson(const nlohmann::json& json, std::string_view path = "");
 
 }  // namespace foothold

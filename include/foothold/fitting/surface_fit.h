@@ -29,6 +29,7 @@
 //  7. The covariance of the returned parameters (below).
 #pragma once
 
+#include <cstddef>
 #include <span>
 #include <string_view>
 
@@ -58,6 +59,8 @@ enum class FitStatus {
   /// The solver met a non-finite cost or produced a non-finite surface.
   kNumericalFailure,
 };
+/// The number of FitStatus values.
+inline constexpr std::size_t kFitStatusCount = 7;
 
 /// "converged", "max_iterations", "too_few_points", "coincident_points", "collinear_points",
 /// "non_finite_points" or "numerical_failure".

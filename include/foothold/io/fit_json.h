@@ -1,6 +1,7 @@
 // The JSON form of a fit at a seed (what `foothold fit` writes, one entry of its "patches"):
 //
-// the patch's six fields (patch_json.h) when the fit produced a patch, and
+// the patch's six fields (patch_json.h) when the fit produced a patch, and the fit's summary
+// (fit_summary.h):
 //   "seed": [x, y, z]        the neighborhood's centre (m, cloud frame)
 //   "num_points": n          valid cloud points in the neighborhood
 //   "valid": bool            whether every validation test passed
@@ -18,8 +19,12 @@
 // Numbers are written in the shortest round-trip form; NaN is written as null.
 #pragma once
 
+#include <string>
+#include <string_view>
+
 #include <nlohmann/json.hpp>
 
+#include "foothold/fitting/fit_summary.h"
 #include "foothold/fitting/seed_fit.h"
 
 namespace foothold {
@@ -27,5 +32,19 @@ namespace foothold {
 /// The JSON form above. A fit without a patch (rejected by surface_fit or boundary_fit) has no
 /// patch fields: it is not a patch record, and `foothold fit` lists it under "failed".
 nlohmann::json SeedFitToJson(const SeedFit& seed_fit);
+
+/// The summary's fields above (no patch fields).
+nlohmann::json FitSummaryToJson(const FitSummary& summary);
+
+/// The summary read from the fields above of `json` (other fields are ignored); `path` is the
+/// JSON path of `json` in error messages. FitSummaryToJson(FitSummaryFromJson(j)) gives j's
+/// summary fields back exactly.
+/// @throws std::invalid_argument naming the field (path included), its value and the rule for a
+///     missing field, a wrong type, an unknown fit_status or test, or "rejected_by" present
+///     exactly when "valid" is true.
+FitSummary FitSummaryFromJson(const nlohmann::json& json, std::string_view path = "");
+
+/// Whether `key` is one of the summary's fields above.
+bool IsFitSummaryField(const std::string& key);
 
 }  // namespace foothold

@@ -16,21 +16,9 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
-#include "foothold/io/patch_json.h"
+#include "foothold/map/map_patch.h"
 
 namespace foothold {
-
-/// One foothold of the map.
-struct MapPatch {
-  /// The environment patch with its other fields (fit statistics, "contact", ...).
-  PatchRecord record;
-  /// Where the foothold is, in W (m): the contact sole's centre, or the patch apex.
-  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
-  /// The sole's x axis in W for the contact (unit), or the patch's x axis.
-  Eigen::Vector3d heading_W = Eigen::Vector3d::UnitX();
-  /// Higher is better; see the pipeline's documentation for how it is computed.
-  double score = 0.0;
-};
 
 class PatchMap {
  public:
@@ -69,8 +57,9 @@ class PatchMap {
   std::optional<std::size_t> BestNear(const Eigen::Vector3d& target_W,
                                       const Eigen::Vector3d& heading_W, double radius_m) const;
 
-  /// {"up": [..], "cell_size": m, "patches": [patch record JSON + "score"]}. The foothold
-  /// position and heading are stored as "foothold": {"p": [..], "heading": [..]}.
+  /// {"up": [..], "cell_size": m, "patches": [...]}, each patch an entry of map_json.h (the
+  /// foothold position and heading as "foothold": {"p": [..], "heading": [..]}).
+  /// @throws std::invalid_argument naming the patch for an entry MapPatchToJson rejects.
   nlohmann::json ToJson() const;
   /// The inverse of ToJson. @throws std::invalid_argument naming the field for bad content.
   static PatchMap FromJson(const nlohmann::json& json);

@@ -17,9 +17,13 @@
 //                                      yaw, delta, type, points, pose, stable, margin,
 //                                      positive_residual, ...),
 //   "slope": rad,                      the sole normal's angle to up,
+//   "noise_sigma": m,                  the sensor's noise sigma at the seed,
+//   "footprint": {"cells", "unseen", "supported", "centre_supported", "points_high"}
+//                                      the footprint check (contact_json.h),
 //   "score": s, "score_terms": {"positive_residual", "stability", "slope", "fit"}   (score.h),
 //   "foothold": {"p": [x, y, z], "heading": [x, y, z]}   the sole centre and x axis (W).
-// The file is a patch file (patch_json.h): `foothold contact --patch` reads it.
+// The file is a patch file (patch_json.h): `foothold contact --patch` reads it. In memory each
+// entry is a typed MapPatch (map_patch.h); map_json.h writes and reads it.
 #pragma once
 
 #include <filesystem>

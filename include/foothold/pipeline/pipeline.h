@@ -26,12 +26,13 @@
 
 #include "foothold/contact/contact_analysis.h"
 #include "foothold/contact/foot.h"
+#include "foothold/contact/footprint_check.h"
 #include "foothold/fitting/seed_fit.h"
 #include "foothold/io/point_cloud.h"
 #include "foothold/map/patch_map.h"
+#include "foothold/map/score.h"
 #include "foothold/pipeline/gravity.h"
 #include "foothold/pipeline/pipeline_options.h"
-#include "foothold/pipeline/score.h"
 
 namespace foothold {
 
@@ -48,18 +49,6 @@ inline constexpr std::size_t kSeedOutcomeCount = 5;
 
 /// "foothold", "no_patch", "rejected", "too_steep" or "no_contact".
 std::string_view ToString(SeedOutcome outcome);
-
-/// The sole's footprint against the cloud, in cells of about PipelineOptions::footprint_cell_m.
-struct FootprintCheck {
-  std::size_t cells = 0;          ///< Footprint cells (their centre in the footprint).
-  std::size_t unseen = 0;         ///< Cells without a cloud point within reach of the sole.
-  std::size_t supported = 0;      ///< Cells with a point within the support distance of the sole.
-  bool centre_supported = false;  ///< The sole centre is inside the supported cells' hull.
-  /// Points over the footprint more than the bump height (PipelineOptions::bump_sigmas) above
-  /// the sole (and within reach): a rock or an edge under part of the sole, which the positive
-  /// residual's RMS over the whole footprint can dilute.
-  std::size_t points_high = 0;
-};
 
 /// One seed's result.
 struct SeedResult {
@@ -94,9 +83,8 @@ struct PipelineTimings {
 };
 
 struct PipelineResult {
-  /// The footholds. Each record is the fit JSON (io/fit_json.h) plus "contained",
-  /// "yaw_intervals" (rad), "contact" (the contact object of contact_json.h, positive residual
-  /// included), "slope" (rad), "score" and "score_terms" (see map_file.h).
+  /// The footholds, each with its fit summary, contact analysis (positive residual included),
+  /// slope, noise sigma, footprint check and score terms (map_patch.h; its JSON: map_file.h).
   PatchMap map;
   /// One per seed, in seed order.
   std::vector<SeedResult> seeds = {};

@@ -13,7 +13,7 @@
 
 #include "foothold/contact/contact_analysis.h"
 #include "foothold/fitting/fit_options.h"
-#include "foothold/pipeline/score.h"
+#include "foothold/map/score.h"
 
 namespace foothold {
 

@@ -1,4 +1,4 @@
-#include "foothold/pipeline/score.h"
+#include "foothold/map/score.h"
 
 #include <algorithm>
 #include <cmath>

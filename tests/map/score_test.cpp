@@ -1,6 +1,6 @@
 // The foothold score (score.h): each factor's formula at known points, its range and its
 // monotonicity, and bad inputs.
-#include "foothold/pipeline/score.h"
+#include "foothold/map/score.h"
 
 #include <cmath>
 #include <limits>
