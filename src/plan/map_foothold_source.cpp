@@ -8,10 +8,29 @@
 #include "foothold/patch/sampling.h"
 #include "foothold/plan/foothold_source.h"
 #include "plan/height_grid.h"
-#include "plan/map_entry.h"
 
 namespace foothold {
 namespace {
+
+// What the source needs of a map entry beyond its patch: whether the map calls it stable (an
+// entry without a contact is not), and its positive residual (NaN when unknown).
+struct EntryFacts {
+  bool stable = false;
+  double positive_residual_m = std::numeric_limits<double>::quiet_NaN();
+  bool risky = false;
+};
+
+EntryFacts FactsOf(const MapPatch& entry) {
+  EntryFacts facts;
+  if (!entry.contact.has_value() || !entry.contact->contact.has_value()) return facts;
+  const Contact& c = *entry.contact->contact;
+  facts.stable = c.stable;
+  if (c.residual.has_value()) {
+    facts.positive_residual_m = c.residual->rms_m;
+    facts.risky = c.residual->risky;
+  }
+  return facts;
+}
 
 class MapFootholdSource final : public FootholdSource {
  public:
@@ -22,7 +41,7 @@ class MapFootholdSource final : public FootholdSource {
         snap_m_(options.snap_radius_m.value_or(map.cell_size_m())),
         ground_(map.up_W()),
         terrain_(ground_, TerrainSamples(map, options.terrain_cell_m), options.terrain_cell_m) {
-    for (const MapPatch& entry : map.patches()) facts_.push_back(internal::MapEntryFactsOf(entry));
+    for (const MapPatch& entry : map.patches()) facts_.push_back(FactsOf(entry));
   }
 
   const GroundFrame& ground() const override { return ground_; }
@@ -71,7 +90,7 @@ class MapFootholdSource final : public FootholdSource {
   static std::vector<Eigen::Vector3f> TerrainSamples(const PatchMap& map, double cell_m) {
     std::vector<Eigen::Vector3f> samples;
     for (const MapPatch& entry : map.patches()) {
-      for (const Eigen::Vector3d& p : SampleGrid(entry.record.patch, cell_m)) {
+      for (const Eigen::Vector3d& p : SampleGrid(entry.patch, cell_m)) {
         samples.push_back(p.cast<float>());
       }
     }
@@ -87,14 +106,14 @@ class MapFootholdSource final : public FootholdSource {
     ContactQuery query;
     query.heading_W =
         ground_.Heading(static_cast<double>(bin) * options_.yaw_resolution_deg * M_PI / 180.0);
-    const ContactAnalysis analysis = AnalyzeContact(entry.record.patch, foot_, query);
+    const ContactAnalysis analysis = AnalyzeContact(entry.patch, foot_, query);
     std::optional<StepFoothold> f;
     if (analysis.contained && analysis.contact.has_value() && analysis.contact->stable &&
         FootprintClear(analysis.contact->X_WS)) {
       const Contact& c = *analysis.contact;
       f = StepFoothold{
-          entry.record.patch, c.X_WS,      c.set.type, c.points_W, facts_[i].positive_residual_m,
-          facts_[i].risky,    entry.score, i};
+          entry.patch,     c.X_WS,      c.set.type, c.points_W, facts_[i].positive_residual_m,
+          facts_[i].risky, entry.score, i};
     }
     return contacts_.emplace(key, std::move(f)).first->second;
   }
@@ -126,7 +145,7 @@ class MapFootholdSource final : public FootholdSource {
   double snap_m_;
   GroundFrame ground_;
   internal::HeightGrid terrain_;
-  std::vector<internal::MapEntryFacts> facts_;
+  std::vector<EntryFacts> facts_;
   mutable std::unordered_map<std::int64_t, std::optional<StepFoothold>> contacts_;
 };
 
