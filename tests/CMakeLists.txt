@@ -13,9 +13,17 @@ find_package(PCL 1.10 QUIET COMPONENTS common io)
 set(FOOTHOLD_REAL_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data/real" CACHE PATH
     "Folder of the real sensor clouds the tests read (never copied into the repository)")
 
+# The test code itself is compiled at -O1 in optimized builds: it halves the compile time of a
+# test file (22.5 s -> 10.3 s for footstep_planner_test.cpp at -O3 -> -O1 on the 2-core VM), and
+# the tests' time is spent in the library under test, which keeps the build's optimization.
+function(foothold_set_test_optimization target)
+  target_compile_options(${target} PRIVATE $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-O1>)
+endfunction()
+
 file(GLOB SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(foothold_test_support STATIC ${SUPPORT_SOURCES})
 foothold_set_target_options(foothold_test_support)
+foothold_set_test_optimization(foothold_test_support)
 target_include_directories(foothold_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(foothold_test_support PUBLIC foothold GTest::gtest GTest::gtest_main)
 target_compile_definitions(foothold_test_support PRIVATE
@@ -39,6 +47,7 @@ foreach(source ${TEST_SOURCES})
   endif()
   add_executable(${name} ${source})
   foothold_set_target_options(${name})
+  foothold_set_test_optimization(${name})
   target_link_libraries(${name} PRIVATE foothold_test_support)
   # Tests may also test the library's internal headers (src/<area>/*.h).
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
