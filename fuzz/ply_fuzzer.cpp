@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <span>
 
+#include "foothold/cloud/point_cloud.h"
 #include "foothold/common/error.h"
 #include "foothold/io/ply.h"
-#include "foothold/io/point_cloud.h"
 #include "fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

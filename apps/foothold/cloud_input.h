@@ -9,8 +9,8 @@
 #include <CLI/CLI.hpp>
 #include <Eigen/Core>
 
+#include "foothold/cloud/point_cloud.h"
 #include "foothold/io/cloud_io.h"
-#include "foothold/io/point_cloud.h"
 
 namespace foothold::cli {
 

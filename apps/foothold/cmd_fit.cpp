@@ -1,6 +1,6 @@
 // foothold fit CLOUD [--seed X,Y,Z]... [--seeds N] [--radius R | --foot SPEC] [--whole]
 //                    [--surface ...] [--boundary ...] [--viewpoint X,Y,Z] [--out FILE] ...
-// Fits and validates a patch at each seed of a cloud, as JSON (io/fit_json.h).
+// Fits and validates a patch at each seed of a cloud, as JSON (fitting/fit_json.h).
 
 #include <iostream>
 #include <memory>
@@ -14,9 +14,9 @@
 #include "commands.h"
 #include "foothold/common/error.h"
 #include "foothold/contact/foot_factory.h"
+#include "foothold/fitting/fit_json.h"
 #include "foothold/fitting/seed_fit.h"
 #include "foothold/fitting/seeds.h"
-#include "foothold/io/fit_json.h"
 
 namespace foothold::cli {
 namespace {

@@ -10,9 +10,9 @@
 
 #include "cloud_input.h"
 #include "commands.h"
+#include "foothold/cloud/point_cloud.h"
 #include "foothold/common/error.h"
 #include "foothold/io/cloud_io.h"
-#include "foothold/io/point_cloud.h"
 
 namespace foothold::cli {
 namespace {

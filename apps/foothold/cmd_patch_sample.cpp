@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "commands.h"
+#include "foothold/cloud/point_cloud.h"
 #include "foothold/io/cloud_io.h"
 #include "foothold/io/patch_json.h"
-#include "foothold/io/point_cloud.h"
 #include "foothold/patch/sampling.h"
 
 namespace foothold::cli {

@@ -38,7 +38,7 @@ void RegisterPatchSample(CLI::App& app);
 /// `foothold fit CLOUD [--seed X,Y,Z]... [--seeds N] [--radius R | --foot SPEC] [--whole]
 /// [--surface S] [--boundary B] [--viewpoint X,Y,Z] [--out FILE]`: a patch fitted and validated
 /// at each seed, as JSON {"cloud", "radius", "viewpoint", "patches": [...], "failed": [...]}
-/// (io/fit_json.h; cmd_fit.cpp).
+/// (fitting/fit_json.h; cmd_fit.cpp).
 void RegisterFit(CLI::App& app);
 
 /// `foothold contact --patch FILE --foot rect:LxW|sphere:R [--yaw RAD] [--heading X,Y,Z]

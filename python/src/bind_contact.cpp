@@ -9,6 +9,7 @@
 
 #include "bindings.h"
 #include "convert.h"
+#include "foothold/cloud/point_cloud.h"
 #include "foothold/common/error.h"
 #include "foothold/contact/contact_analysis.h"
 #include "foothold/contact/contact_json.h"
@@ -21,7 +22,6 @@
 #include "foothold/contact/spherical_foot.h"
 #include "foothold/contact/support_polygon.h"
 #include "foothold/contact/yaw_intervals.h"
-#include "foothold/io/point_cloud.h"
 
 namespace foothold::python {
 namespace {

@@ -10,6 +10,7 @@
 
 #include "bindings.h"
 #include "convert.h"
+#include "foothold/cloud/point_cloud.h"
 #include "foothold/common/error.h"
 #include "foothold/io/cloud_io.h"
 #include "foothold/io/depth_image.h"
@@ -17,7 +18,6 @@
 #include "foothold/io/pcd.h"
 #include "foothold/io/pinhole_intrinsics.h"
 #include "foothold/io/ply.h"
-#include "foothold/io/point_cloud.h"
 
 namespace foothold::python {
 namespace {

@@ -4,7 +4,7 @@
 
 #include "bindings.h"
 #include "convert.h"
-#include "foothold/io/point_cloud.h"
+#include "foothold/cloud/point_cloud.h"
 #include "foothold/view/html_view.h"
 #include "foothold/view/png_view.h"
 

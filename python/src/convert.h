@@ -16,7 +16,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
-#include "foothold/io/point_cloud.h"
+#include "foothold/cloud/point_cloud.h"
 
 namespace foothold::python {
 

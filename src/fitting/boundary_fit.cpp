@@ -9,12 +9,15 @@
 
 #include <Eigen/Dense>
 
+#include "fitting/convex_hull.h"
+#include "fitting/inscribed_quad.h"
 #include "foothold/common/error.h"
-#include "foothold/fitting/convex_hull.h"
-#include "foothold/fitting/inscribed_quad.h"
 
 namespace foothold {
 namespace {
+
+using internal::ConvexHull;
+using internal::MaxAreaInscribedQuad;
 
 // Mahalanobis bound of an even spread over a convex planar region: sqrt(n (n + 2)), n = 2, with
 // 10% slack for the sample covariance.

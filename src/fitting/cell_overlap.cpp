@@ -1,13 +1,13 @@
-#include "foothold/fitting/cell_overlap.h"
+#include "fitting/cell_overlap.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 
+#include "fitting/convex_hull.h"
 #include "foothold/common/error.h"
-#include "foothold/fitting/convex_hull.h"
 
-namespace foothold {
+namespace foothold::internal {
 namespace {
 
 // Primitive of sqrt(1 - x^2) on [-1, 1].
@@ -106,4 +106,4 @@ double CellOverlapArea(const Boundary& boundary, const Eigen::Vector2d& lo,
   return 0.0;
 }
 
-}  // namespace foothold
+}  // namespace foothold::internal

@@ -1,4 +1,4 @@
-#include "foothold/fitting/convex_hull.h"
+#include "fitting/convex_hull.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "foothold/common/error.h"
 
-namespace foothold {
+namespace foothold::internal {
 
 double Orientation(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
   return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
@@ -51,4 +51,4 @@ std::vector<Eigen::Vector2d> ConvexHull(std::span<const Eigen::Vector2d> points)
   return hull;
 }
 
-}  // namespace foothold
+}  // namespace foothold::internal

@@ -6,11 +6,13 @@
 #include <string>
 #include <vector>
 
+#include "fitting/cell_overlap.h"
 #include "foothold/common/error.h"
-#include "foothold/fitting/cell_overlap.h"
 
 namespace foothold {
 namespace {
+
+using internal::CellOverlapArea;
 
 constexpr double kMaxCells = 1e7;
 

@@ -1,9 +1,9 @@
-#include "foothold/fitting/inscribed_quad.h"
+#include "fitting/inscribed_quad.h"
 
+#include "fitting/convex_hull.h"
 #include "foothold/common/error.h"
-#include "foothold/fitting/convex_hull.h"
 
-namespace foothold {
+namespace foothold::internal {
 
 std::array<Eigen::Vector2d, 4> MaxAreaInscribedQuad(std::span<const Eigen::Vector2d> hull) {
   const std::size_t h = hull.size();
@@ -35,4 +35,4 @@ std::array<Eigen::Vector2d, 4> MaxAreaInscribedQuad(std::span<const Eigen::Vecto
   return {hull[best_index[0]], hull[best_index[1]], hull[best_index[2]], hull[best_index[3]]};
 }
 
-}  // namespace foothold
+}  // namespace foothold::internal

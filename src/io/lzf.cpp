@@ -1,4 +1,4 @@
-#include "foothold/io/lzf.h"
+#include "io/lzf.h"
 
 #include <cstdint>
 #include <cstring>
@@ -6,7 +6,7 @@
 
 #include "foothold/common/error.h"
 
-namespace foothold {
+namespace foothold::internal {
 namespace {
 
 [[noreturn]] void Fail(const std::string& what, std::size_t at) {
@@ -67,4 +67,4 @@ void LzfDecompress(std::span<const std::byte> compressed, std::span<std::byte> o
   }
 }
 
-}  // namespace foothold
+}  // namespace foothold::internal

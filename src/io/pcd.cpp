@@ -11,15 +11,17 @@
 #include <utility>
 
 #include "foothold/common/error.h"
-#include "foothold/io/lzf.h"
 #include "foothold/io/read_limits.h"
 #include "io/file_bytes.h"
+#include "io/lzf.h"
 #include "io/number_text.h"
 #include "io/scalar_codec.h"
 #include "io/text_scan.h"
 
 namespace foothold {
 namespace {
+
+using internal::LzfDecompress;
 
 using internal::FailAtByte;
 using internal::FailAtLine;

@@ -5,8 +5,8 @@
 #include "common/json_fields.h"
 #include "foothold/common/error.h"
 #include "foothold/contact/contact_json.h"
-#include "foothold/io/fit_json.h"
-#include "foothold/io/patch_json.h"
+#include "foothold/fitting/fit_json.h"
+#include "foothold/patch/patch_json.h"
 
 namespace foothold {
 namespace {
@@ -19,7 +19,7 @@ constexpr const char* kMapFields[] = {"contained",   "yaw_intervals", "contact",
                                       "slope",       "noise_sigma",   "footprint",
                                       "score_terms", "score",         "foothold"};
 
-// A field written from MapPatch's typed members (the patch's own are PatchRecord's business).
+// A field written from MapPatch's typed members other than the patch.
 bool IsTypedField(const std::string& key) {
   for (const char* f : kMapFields) {
     if (key == f) return true;
@@ -50,19 +50,19 @@ FootholdScore ScoreTermsFromJson(const nlohmann::json& json, double score, std::
 }
 
 nlohmann::json MapPatchToJson(const MapPatch& p) {
+  nlohmann::json j = PatchToJson(p.patch);
   if (!p.extra.is_null() && !p.extra.is_object()) {
     ThrowInvalid("extra", internal::ShowJson(p.extra), "must be an object");
   }
   if (p.extra.is_object()) {
     for (const auto& [key, value] : p.extra.items()) {
-      if (IsTypedField(key)) {
+      if (IsPatchField(key) || IsTypedField(key)) {
         ThrowInvalid("extra." + key, internal::ShowJson(value),
                      "is a field foothold writes itself");
       }
+      j[key] = value;
     }
   }
-  // The patch's fields and the extra ones (PatchRecordToJson rejects an extra patch field).
-  nlohmann::json j = PatchRecordToJson(PatchRecord{p.patch, p.extra});
   if (p.fit) {
     const nlohmann::json fit = FitSummaryToJson(*p.fit);
     for (const auto& [key, value] : fit.items()) j[key] = value;
@@ -86,8 +86,7 @@ nlohmann::json MapPatchToJson(const MapPatch& p) {
 }
 
 MapPatch MapPatchFromJson(const nlohmann::json& json, std::string_view path) {
-  PatchRecord record = PatchRecordFromJson(json, path);
-  MapPatch p{std::move(record.patch)};
+  MapPatch p{PatchFromJson(json, path)};
   const auto at = [&](const char* key) { return JsonField(path, key); };
   p.score = internal::JsonNumber(RequireJsonField(json, "score", path), at("score"));
   const nlohmann::json& foothold = RequireJsonField(json, "foothold", path);
@@ -122,8 +121,8 @@ MapPatch MapPatchFromJson(const nlohmann::json& json, std::string_view path) {
   if (json.contains("score_terms")) {
     p.score_terms = ScoreTermsFromJson(json["score_terms"], p.score, at("score_terms"));
   }
-  for (const auto& [key, value] : record.extra.items()) {
-    if (!IsTypedField(key)) p.extra[key] = value;
+  for (const auto& [key, value] : json.items()) {
+    if (!IsPatchField(key) && !IsTypedField(key)) p.extra[key] = value;
   }
   return p;
 }

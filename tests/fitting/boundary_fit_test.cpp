@@ -12,12 +12,15 @@
 #include <gtest/gtest.h>
 #include <Eigen/Dense>
 
-#include "foothold/fitting/convex_hull.h"
+#include "fitting/convex_hull.h"
 #include "foothold/geometry/so3.h"
 #include "support/random_patch.h"
 
 namespace foothold {
 namespace {
+
+using internal::ConvexHull;
+using internal::PolygonArea;
 
 constexpr int kPoints = 500;
 constexpr int kTrials = 150;

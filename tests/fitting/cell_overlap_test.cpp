@@ -1,4 +1,4 @@
-#include "foothold/fitting/cell_overlap.h"
+#include "fitting/cell_overlap.h"
 
 #include <cmath>
 #include <random>
@@ -6,11 +6,16 @@
 
 #include <gtest/gtest.h>
 
-#include "foothold/fitting/convex_hull.h"
+#include "fitting/convex_hull.h"
 #include "support/random_patch.h"
 
 namespace foothold {
 namespace {
+
+using internal::CellOverlapArea;
+using internal::ClipConvexPolygon;
+using internal::DiskRectangleArea;
+using internal::PolygonArea;
 
 Boundary RandomBoundary(BoundaryType type, std::mt19937_64& rng) {
   return test::RandomBoundaryIn(type, {0.05, 0.4, 0.2, 1.35}, rng);

@@ -1,4 +1,4 @@
-#include "foothold/fitting/convex_hull.h"
+#include "fitting/convex_hull.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,10 +7,15 @@
 
 #include <gtest/gtest.h>
 
-#include "foothold/fitting/inscribed_quad.h"
+#include "fitting/inscribed_quad.h"
 
 namespace foothold {
 namespace {
+
+using internal::ConvexHull;
+using internal::MaxAreaInscribedQuad;
+using internal::Orientation;
+using internal::PolygonArea;
 
 std::vector<Eigen::Vector2d> RandomPoints(int n, std::mt19937_64& rng, bool on_grid) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);

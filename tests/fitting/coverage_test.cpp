@@ -10,11 +10,13 @@
 
 #include <gtest/gtest.h>
 
-#include "foothold/fitting/cell_overlap.h"
+#include "fitting/cell_overlap.h"
 #include "support/random_patch.h"
 
 namespace foothold {
 namespace {
+
+using internal::CellOverlapArea;
 
 using test::RandomPoseInBox;
 

@@ -10,9 +10,9 @@
 #include <gtest/gtest.h>
 
 #include "common/parallel_for.h"
+#include "foothold/fitting/fit_json.h"
 #include "foothold/fitting/seed_fit.h"
 #include "foothold/fitting/seeds.h"
-#include "foothold/io/fit_json.h"
 #include "foothold/scene/simulate_scan.h"
 #include "foothold/scene/terrain.h"
 

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "foothold/fitting/convex_hull.h"
+#include "fitting/convex_hull.h"
 
 namespace foothold::internal {
 namespace {

@@ -22,9 +22,17 @@ file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 
 run_step("install" ${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${prefix}")
-foreach(file include/foothold/fitting/patch_fit.h include/foothold/pcl/point_cloud_pcl.h)
+foreach(file include/foothold/fitting/patch_fit.h include/foothold/cloud/point_cloud.h
+             include/foothold/pcl/point_cloud_pcl.h)
   if(NOT EXISTS "${prefix}/${file}")
     message(FATAL_ERROR "install: ${prefix}/${file} is missing")
+  endif()
+endforeach()
+# Internal headers (src/) are not installed.
+foreach(file include/foothold/io/lzf.h include/foothold/fitting/convex_hull.h
+             include/foothold/fitting/cell_overlap.h include/foothold/fitting/inscribed_quad.h)
+  if(EXISTS "${prefix}/${file}")
+    message(FATAL_ERROR "install: ${prefix}/${file} is an internal header, installed")
   endif()
 endforeach()
 

@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "foothold/io/point_cloud.h"
+#include "foothold/cloud/point_cloud.h"
 
 namespace foothold::test {
 

@@ -1,4 +1,4 @@
-#include "foothold/io/lzf.h"
+#include "io/lzf.h"
 
 #include <random>
 #include <vector>
@@ -10,6 +10,8 @@
 
 namespace foothold {
 namespace {
+
+using internal::LzfDecompress;
 
 using test::ExpectParseError;
 using test::LzfCompressReference;

@@ -19,8 +19,8 @@
 #include <pcl/io/pcd_io.h>
 
 #include "foothold/contact/foot_factory.h"
+#include "foothold/fitting/fit_json.h"
 #include "foothold/fitting/neighborhood.h"
-#include "foothold/io/fit_json.h"
 #include "foothold/io/pcd.h"
 #include "foothold/pipeline/map_file.h"
 #include "support/test_data.h"

@@ -17,7 +17,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "foothold/io/point_cloud.h"
+#include "foothold/cloud/point_cloud.h"
 
 namespace foothold::test {
 

@@ -6,7 +6,7 @@
 
 #include <Eigen/Core>
 
-#include "foothold/io/point_cloud.h"
+#include "foothold/cloud/point_cloud.h"
 
 namespace foothold {
 

@@ -9,10 +9,10 @@
 
 #include <Eigen/Core>
 
+#include "foothold/cloud/point_cloud.h"
 #include "foothold/fitting/fit_options.h"
 #include "foothold/fitting/neighborhood.h"
 #include "foothold/fitting/patch_fit.h"
-#include "foothold/io/point_cloud.h"
 
 namespace foothold {
 

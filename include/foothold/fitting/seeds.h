@@ -8,8 +8,8 @@
 
 #include <Eigen/Core>
 
+#include "foothold/cloud/point_cloud.h"
 #include "foothold/fitting/neighborhood.h"
-#include "foothold/io/point_cloud.h"
 
 namespace foothold {
 

@@ -6,8 +6,8 @@
 #include <optional>
 #include <string_view>
 
+#include "foothold/cloud/point_cloud.h"
 #include "foothold/io/pinhole_intrinsics.h"
-#include "foothold/io/point_cloud.h"
 
 namespace foothold {
 

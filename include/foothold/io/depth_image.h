@@ -9,8 +9,8 @@
 #include <string_view>
 #include <vector>
 
+#include "foothold/cloud/point_cloud.h"
 #include "foothold/io/pinhole_intrinsics.h"
-#include "foothold/io/point_cloud.h"
 
 namespace foothold {
 

@@ -34,6 +34,7 @@
 #include <nlohmann/json.hpp>
 
 #include "foothold/patch/patch.h"
+#include "foothold/patch/patch_json.h"
 
 namespace foothold {
 
@@ -51,15 +52,6 @@ struct PatchFile {
   /// file holding a single patch or a bare array.
   nlohmann::json extra = nlohmann::json::object();
 };
-
-/// The JSON object of a patch (the six patch fields only).
-nlohmann::json PatchToJson(const Patch& patch);
-
-/// The patch described by `json`; extra fields are ignored. `path` is the JSON path of `json`
-/// used in error messages ("" for the root, e.g. "patches[3]").
-/// @throws std::invalid_argument naming the field (path included), its value and the rule, for a
-///     non-object, a missing field, a wrong type, a wrong array size or an invalid value.
-Patch PatchFromJson(const nlohmann::json& json, std::string_view path = "");
 
 /// The patch's fields merged with the record's extra fields.
 /// @throws std::invalid_argument if `extra` is neither null nor an object, or holds a patch field.

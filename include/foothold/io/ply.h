@@ -17,7 +17,7 @@
 #include <string_view>
 #include <vector>
 
-#include "foothold/io/point_cloud.h"
+#include "foothold/cloud/point_cloud.h"
 
 namespace foothold {
 

@@ -13,7 +13,7 @@
 
 #include <Eigen/Core>
 
-#include "foothold/io/point_cloud.h"
+#include "foothold/cloud/point_cloud.h"
 #include "foothold/patch/boundary.h"
 #include "foothold/patch/patch.h"
 

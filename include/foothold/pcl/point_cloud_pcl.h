@@ -27,13 +27,13 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "foothold/cloud/point_cloud.h"
 #include "foothold/common/error.h"
 #include "foothold/contact/foot.h"
 #include "foothold/fitting/fit_options.h"
 #include "foothold/fitting/neighborhood.h"
 #include "foothold/fitting/patch_fit.h"
 #include "foothold/fitting/seed_fit.h"
-#include "foothold/io/point_cloud.h"
 #include "foothold/pipeline/pipeline.h"
 #include "foothold/pipeline/pipeline_options.h"
 

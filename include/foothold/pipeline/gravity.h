@@ -23,8 +23,8 @@
 
 #include <Eigen/Core>
 
+#include "foothold/cloud/point_cloud.h"
 #include "foothold/fitting/surface_cells.h"
-#include "foothold/io/point_cloud.h"
 
 namespace foothold {
 

@@ -11,7 +11,7 @@
 //                                      foothold that lost its cell to a better one)
 //    "patches": [...]}                 the footholds, one per cell
 //
-// Each patch is the fit JSON of `foothold fit` (io/fit_json.h) plus
+// Each patch is the fit JSON of `foothold fit` (fitting/fit_json.h) plus
 //   "contained": bool, "yaw_intervals": [[lo, hi], ...] (rad)   as `foothold contact` gives,
 //   "contact": {...}                   the contact object of `foothold contact` (contact_json.h:
 //                                      yaw, delta, type, points, pose, stable, margin,

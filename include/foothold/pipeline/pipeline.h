@@ -24,11 +24,11 @@
 
 #include <Eigen/Core>
 
+#include "foothold/cloud/point_cloud.h"
 #include "foothold/contact/contact_analysis.h"
 #include "foothold/contact/foot.h"
 #include "foothold/contact/footprint_check.h"
 #include "foothold/fitting/seed_fit.h"
-#include "foothold/io/point_cloud.h"
 #include "foothold/map/patch_map.h"
 #include "foothold/map/score.h"
 #include "foothold/pipeline/gravity.h"

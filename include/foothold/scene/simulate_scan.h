@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-#include "foothold/io/point_cloud.h"
+#include "foothold/cloud/point_cloud.h"
 #include "foothold/scene/depth_camera.h"
 #include "foothold/scene/terrain.h"
 

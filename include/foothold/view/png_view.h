@@ -21,7 +21,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "foothold/io/point_cloud.h"
+#include "foothold/cloud/point_cloud.h"
 
 namespace foothold {
 

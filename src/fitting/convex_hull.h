@@ -6,7 +6,7 @@
 
 #include <Eigen/Core>
 
-namespace foothold {
+namespace foothold::internal {
 
 /// The vertices of the convex hull of `points`, counter-clockwise, starting at the point with the
 /// smallest x (then smallest y), without repeated or collinear vertices (Andrew's monotone
@@ -22,4 +22,4 @@ double Orientation(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eig
 /// shoelace formula.
 double PolygonArea(std::span<const Eigen::Vector2d> polygon);
 
-}  // namespace foothold
+}  // namespace foothold::internal

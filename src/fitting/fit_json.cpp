@@ -1,11 +1,11 @@
-#include "foothold/io/fit_json.h"
+#include "foothold/fitting/fit_json.h"
 
 #include <array>
 
 #include "common/enum_text.h"
 #include "common/json_fields.h"
 #include "foothold/common/error.h"
-#include "foothold/io/patch_json.h"
+#include "foothold/patch/patch_json.h"
 
 namespace foothold {
 namespace {

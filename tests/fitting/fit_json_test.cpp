@@ -1,6 +1,6 @@
 // The JSON of a fit at a seed: the patch's fields read back as a patch record, the validation
 // values, null for tests not reached, and no patch fields when there is no patch.
-#include "foothold/io/fit_json.h"
+#include "foothold/fitting/fit_json.h"
 
 #include <cmath>
 #include <stdexcept>

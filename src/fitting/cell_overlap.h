@@ -8,7 +8,7 @@
 
 #include "foothold/patch/boundary.h"
 
-namespace foothold {
+namespace foothold::internal {
 
 /// The area (m^2) of the part of the axis-aligned cell [lo, hi] (local xy, m) inside `boundary`.
 ///  - rectangle: the intersection of two axis-aligned boxes, exact.
@@ -32,4 +32,4 @@ double DiskRectangleArea(double x0, double x1, double y0, double y1);
 std::vector<Eigen::Vector2d> ClipConvexPolygon(std::span<const Eigen::Vector2d> subject,
                                                std::span<const Eigen::Vector2d> clip);
 
-}  // namespace foothold
+}  // namespace foothold::internal

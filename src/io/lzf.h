@@ -12,7 +12,7 @@
 #include <cstddef>
 #include <span>
 
-namespace foothold {
+namespace foothold::internal {
 
 /// Decompresses the LZF block `compressed` into `out`, which must have exactly the decompressed
 /// size. Every read and write is bounds-checked, so any input is safe.
@@ -21,4 +21,4 @@ namespace foothold {
 ///     bytes than out.size().
 void LzfDecompress(std::span<const std::byte> compressed, std::span<std::byte> out);
 
-}  // namespace foothold
+}  // namespace foothold::internal

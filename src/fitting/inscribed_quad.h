@@ -6,7 +6,7 @@
 
 #include <Eigen/Core>
 
-namespace foothold {
+namespace foothold::internal {
 
 /// The maximum-area quadrilateral with its vertices among the vertices of the convex polygon
 /// `hull` (counter-clockwise, strictly convex, as ConvexHull returns it), counter-clockwise.
@@ -19,4 +19,4 @@ namespace foothold {
 /// @throws std::invalid_argument if `hull` has fewer than 4 vertices.
 std::array<Eigen::Vector2d, 4> MaxAreaInscribedQuad(std::span<const Eigen::Vector2d> hull);
 
-}  // namespace foothold
+}  // namespace foothold::internal

@@ -1,4 +1,4 @@
-#include "foothold/io/point_cloud.h"
+#include "foothold/cloud/point_cloud.h"
 
 #include <limits>
 #include <random>
