@@ -13,6 +13,8 @@ option(FOOTHOLD_BUILD_TESTS "Build the unit and integration tests" ON)
 option(FOOTHOLD_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
 option(FOOTHOLD_BUILD_CLI "Build the foothold command-line tool" ON)
 option(FOOTHOLD_BUILD_PYTHON "Build the Python module (python/) when pybind11 and numpy are found" ON)
+# The views inline npm's three.js; the CLI and the Python module draw maps and need them.
+option(FOOTHOLD_BUILD_VIEWER "Build the HTML and PNG views (view/)" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(CompilerOptions)
@@ -24,39 +26,94 @@ find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
-# The HTML viewer inlines three.js: the npm package three@0.147.0 (the last release that ships the
-# classic build/three.min.js together with examples/js/controls/OrbitControls.js).
 include(EmbedFile)
-set(FOOTHOLD_THREEJS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/build/npm/node_modules/three" CACHE PATH
-    "The npm package three@0.147.0, installed by scripts/setup.sh")
-if(NOT EXISTS "${FOOTHOLD_THREEJS_DIR}/build/three.min.js" OR
-   NOT EXISTS "${FOOTHOLD_THREEJS_DIR}/examples/js/controls/OrbitControls.js")
-  message(FATAL_ERROR "three.js (npm three@0.147.0) is missing from ${FOOTHOLD_THREEJS_DIR}. "
-                      "Run scripts/setup.sh, which installs it with npm (or point "
-                      "FOOTHOLD_THREEJS_DIR at an installed three@0.147.0).")
-endif()
-file(READ "${FOOTHOLD_THREEJS_DIR}/package.json" FOOTHOLD_THREEJS_PACKAGE)
-if(NOT FOOTHOLD_THREEJS_PACKAGE MATCHES "\"version\": \"0\\.147\\.0\"")
-  message(FATAL_ERROR "${FOOTHOLD_THREEJS_DIR} is not three@0.147.0: run scripts/setup.sh")
+if(FOOTHOLD_BUILD_VIEWER)
+  # The HTML viewer inlines three.js: the npm package three@0.147.0 (the last release that ships
+  # the classic build/three.min.js together with examples/js/controls/OrbitControls.js).
+  set(FOOTHOLD_THREEJS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/build/npm/node_modules/three" CACHE PATH
+      "The npm package three@0.147.0, installed by scripts/setup.sh")
+  if(NOT EXISTS "${FOOTHOLD_THREEJS_DIR}/build/three.min.js" OR
+     NOT EXISTS "${FOOTHOLD_THREEJS_DIR}/examples/js/controls/OrbitControls.js")
+    message(FATAL_ERROR "three.js (npm three@0.147.0) is missing from ${FOOTHOLD_THREEJS_DIR}. "
+                        "Run scripts/setup.sh, which installs it with npm (or point "
+                        "FOOTHOLD_THREEJS_DIR at an installed three@0.147.0).")
+  endif()
+  file(READ "${FOOTHOLD_THREEJS_DIR}/package.json" FOOTHOLD_THREEJS_PACKAGE)
+  if(NOT FOOTHOLD_THREEJS_PACKAGE MATCHES "\"version\": \"0\\.147\\.0\"")
+    message(FATAL_ERROR "${FOOTHOLD_THREEJS_DIR} is not three@0.147.0: run scripts/setup.sh")
+  endif()
 endif()
 
-# The library: every source under src/ (one concept per file).
-file(GLOB_RECURSE FOOTHOLD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(foothold ${FOOTHOLD_SOURCES})
+# The library: one target per area (src/<area>/*.cpp, headers in include/foothold/<area>/), each
+# linking only the areas it may use (cmake/Layers.cmake), and a build step per area that fails
+# when one of its files includes a header of an area it may not use (cmake/CheckIncludes.cmake).
+# The areas are object libraries; foothold::foothold, the one target a consumer links, is the
+# library made of all of them.
+include(Layers)
+add_library(foothold)
 add_library(foothold::foothold ALIAS foothold)
-foothold_embed_file(foothold "${FOOTHOLD_THREEJS_DIR}/build/three.min.js" kThreeMinJs)
-foothold_embed_file(foothold "${FOOTHOLD_THREEJS_DIR}/examples/js/controls/OrbitControls.js"
-                    kOrbitControlsJs)
-foothold_embed_file(foothold "${CMAKE_CURRENT_SOURCE_DIR}/src/view/viewer.js" kViewerJs)
+set(FOOTHOLD_AREA_TARGETS "")
+foreach(area ${FOOTHOLD_AREAS})
+  if(area STREQUAL "view" AND NOT FOOTHOLD_BUILD_VIEWER)
+    continue()
+  endif()
+  file(GLOB_RECURSE area_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${area}/*.cpp)
+  file(GLOB_RECURSE area_headers CONFIGURE_DEPENDS
+       ${CMAKE_CURRENT_SOURCE_DIR}/include/foothold/${area}/*.h
+       ${CMAKE_CURRENT_SOURCE_DIR}/src/${area}/*.h)
+  if(NOT area_sources AND NOT area_headers)
+    continue()  # an area of the rules without code yet
+  endif()
+  set(stamp "${CMAKE_CURRENT_BINARY_DIR}/layers/${area}.checked")
+  add_custom_command(
+    OUTPUT "${stamp}"
+    COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR} -DAREA=${area} -DSTAMP=${stamp}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/CheckIncludes.cmake
+    DEPENDS ${area_sources} ${area_headers} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/CheckIncludes.cmake
+            ${CMAKE_CURRENT_SOURCE_DIR}/cmake/Layers.cmake
+    COMMENT "Checking the includes of ${area}/"
+    VERBATIM)
+  if(NOT area_sources)
+    add_custom_target(foothold_${area}_includes ALL DEPENDS "${stamp}")  # header-only (pcl/)
+    continue()
+  endif()
+  add_library(foothold_${area} OBJECT ${area_sources} "${stamp}")
+  foothold_set_target_options(foothold_${area})
+  target_include_directories(foothold_${area}
+    PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(foothold_${area} PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+  foreach(used ${FOOTHOLD_AREA_USES_${area}})
+    if(TARGET foothold_${used})
+      target_link_libraries(foothold_${area} PUBLIC foothold_${used})
+    endif()
+  endforeach()
+  target_sources(foothold PRIVATE $<TARGET_OBJECTS:foothold_${area}>)
+  list(APPEND FOOTHOLD_AREA_TARGETS foothold_${area})
+endforeach()
+target_compile_definitions(foothold_common PRIVATE FOOTHOLD_VERSION="${PROJECT_VERSION}")
+target_link_libraries(foothold_common PRIVATE Threads::Threads)
+target_link_libraries(foothold_fitting PRIVATE nanoflann::nanoflann)
+target_link_libraries(foothold_io PRIVATE PNG::PNG)
+target_link_libraries(foothold_pipeline PRIVATE yaml-cpp)
+if(FOOTHOLD_BUILD_VIEWER)
+  target_link_libraries(foothold_view PRIVATE PNG::PNG)
+  foothold_embed_file(foothold_view "${FOOTHOLD_THREEJS_DIR}/build/three.min.js" kThreeMinJs)
+  foothold_embed_file(foothold_view
+                      "${FOOTHOLD_THREEJS_DIR}/examples/js/controls/OrbitControls.js"
+                      kOrbitControlsJs)
+  foothold_embed_file(foothold_view "${CMAKE_CURRENT_SOURCE_DIR}/src/view/viewer.js" kViewerJs)
+endif()
 foothold_set_target_options(foothold)
+set_target_properties(foothold PROPERTIES LINKER_LANGUAGE CXX)
 target_include_directories(foothold
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(foothold PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-                               PRIVATE nanoflann::nanoflann PNG::PNG Threads::Threads yaml-cpp)
-target_compile_definitions(foothold PRIVATE FOOTHOLD_VERSION="${PROJECT_VERSION}")
+                               PRIVATE PNG::PNG Threads::Threads yaml-cpp)
 
-if(FOOTHOLD_BUILD_CLI)
+if(FOOTHOLD_BUILD_CLI AND NOT FOOTHOLD_BUILD_VIEWER)
+  message(STATUS "CLI: draws maps (run --view, --png), needs FOOTHOLD_BUILD_VIEWER=ON; not built")
+elseif(FOOTHOLD_BUILD_CLI)
   find_package(CLI11 REQUIRED)
   file(GLOB FOOTHOLD_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/foothold/*.cpp)
   add_executable(foothold_cli ${FOOTHOLD_CLI_SOURCES})
@@ -69,7 +126,9 @@ endif()
 # cmake --install: library, headers, CLI, CMake package and pkg-config file (cmake/Install.cmake).
 include(Install)
 
-if(FOOTHOLD_BUILD_PYTHON)
+if(FOOTHOLD_BUILD_PYTHON AND NOT FOOTHOLD_BUILD_VIEWER)
+  message(STATUS "Python module: binds the views, needs FOOTHOLD_BUILD_VIEWER=ON; not built")
+elseif(FOOTHOLD_BUILD_PYTHON)
   add_subdirectory(python)
 endif()
 

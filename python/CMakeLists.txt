@@ -42,8 +42,8 @@ if(NOT pybind11_FOUND)
 endif()
 message(STATUS "Python module: pybind11 ${pybind11_VERSION}, ${Python_EXECUTABLE}")
 
-# The extension links the static library into a shared object.
-set_target_properties(foothold PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The extension links the static library (made of the areas' objects) into a shared object.
+set_target_properties(foothold ${FOOTHOLD_AREA_TARGETS} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 set(FOOTHOLD_PYTHON_PACKAGE_DIR "${PROJECT_BINARY_DIR}/python/foothold")
 file(GLOB FOOTHOLD_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)

@@ -32,6 +32,12 @@ foreach(source ${TEST_SOURCES})
   if(FOOTHOLD_SANITIZE_MODE STREQUAL "thread" AND NOT name MATCHES "_threads_test$")
     continue()  # ThreadSanitizer builds only the tests that run several threads
   endif()
+  if(NOT FOOTHOLD_BUILD_VIEWER AND name MATCHES "^view_|_view_test$")
+    continue()  # the views are not built (FOOTHOLD_BUILD_VIEWER=OFF)
+  endif()
+  if(name MATCHES "^cli_" AND NOT TARGET foothold_cli)
+    continue()  # the CLI is not built
+  endif()
   if(name MATCHES "_pcl_test$" AND (NOT PCL_FOUND OR FOOTHOLD_SANITIZE))
     # PCL is only a peer to compare against; its comparisons run in the plain build.
     message(STATUS "PCL not found or sanitized build: skipping ${name}")
@@ -55,6 +61,12 @@ foreach(source ${TEST_SOURCES})
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
+
+# The include rules' check (cmake/CheckIncludes.cmake) fails on a planted wrong include.
+add_test(NAME cmake_check_includes
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/check_includes
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_includes_test.cmake)
 
 # Installing and consuming the package (tests/install/), and the Python module's pytest tests
 # (tests/python/, when python/ built the module).
