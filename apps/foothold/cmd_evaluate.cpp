@@ -14,7 +14,6 @@
 #include "cloud_input.h"
 #include "commands.h"
 #include "foothold/contact/foot_factory.h"
-#include "foothold/contact/rectangular_foot.h"
 #include "foothold/pipeline/map_file.h"
 #include "foothold/scene/scene_json.h"
 #include "foothold/scene/truth_evaluation.h"
@@ -33,10 +32,14 @@ struct EvaluateArgs {
 // The sole claims of a map file: each foothold's contact pose and stable flag.
 std::vector<SoleClaim> Claims(const MapFile& file, const std::string& path) {
   const std::unique_ptr<Foot> foot = ParseFoot(file.foot);
-  const auto* rect = dynamic_cast<const RectangularFoot*>(foot.get());
-  if (rect == nullptr) {
+  if (foot->Kind() != "rect") {
     throw std::invalid_argument(path + ": foot = " + file.foot +
                                 ": evaluate judges rectangular soles only (rect:LxW)");
+  }
+  // The sole's half length and half width: the extents of its own outline (its corners).
+  Eigen::Vector2d half_size_S = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector2d& c : foot->FootprintOutline()) {
+    half_size_S = half_size_S.cwiseMax(c.cwiseAbs());
   }
   std::vector<SoleClaim> claims;
   for (std::size_t i = 0; i < file.map.patches().size(); ++i) {
@@ -46,8 +49,7 @@ std::vector<SoleClaim> Claims(const MapFile& file, const std::string& path) {
                                   "].contact: must be a contact object with pose and stable");
     }
     const Contact& contact = *analysis->contact;
-    claims.push_back(
-        {contact.X_WS, Eigen::Vector2d(rect->length_m() / 2, rect->width_m() / 2), contact.stable});
+    claims.push_back({contact.X_WS, half_size_S, contact.stable});
   }
   return claims;
 }

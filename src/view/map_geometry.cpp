@@ -1,8 +1,6 @@
 #include "view/map_geometry.h"
 
 #include "foothold/contact/foot_factory.h"
-#include "foothold/contact/rectangular_foot.h"
-#include "foothold/contact/spherical_foot.h"
 #include "foothold/io/patch_json.h"
 #include "foothold/patch/sampling.h"
 
@@ -35,24 +33,13 @@ std::optional<Pose> PoseOf(const nlohmann::json& object) {
 
 }  // namespace
 
-FootSpec ParseFootSpec(const nlohmann::json& foot) {
-  FootSpec spec;
-  if (!foot.is_string()) return spec;
-  std::unique_ptr<Foot> parsed;
+std::unique_ptr<Foot> ParseMapFoot(const nlohmann::json& foot) {
+  if (!foot.is_string()) return nullptr;
   try {
-    parsed = ParseFoot(foot.get_ref<const std::string&>());
+    return ParseFoot(foot.get_ref<const std::string&>());
   } catch (const std::invalid_argument&) {
-    return spec;  // not understood: no sole drawn
+    return nullptr;  // not understood: no sole drawn
   }
-  if (const auto* rect = dynamic_cast<const RectangularFoot*>(parsed.get())) {
-    spec.type = FootSpec::Type::kRectangle;
-    spec.half_length_m = 0.5 * rect->length_m();
-    spec.half_width_m = 0.5 * rect->width_m();
-  } else if (const auto* sphere = dynamic_cast<const SphericalFoot*>(parsed.get())) {
-    spec.type = FootSpec::Type::kSphere;
-    spec.radius_m = sphere->radius_m();
-  }
-  return spec;
 }
 
 std::optional<Patch> PatchFromMapEntry(const nlohmann::json& entry) {
@@ -100,15 +87,15 @@ WorldMesh PatchMesh(const Patch& patch, double lift_m, int resolution) {
   return out;
 }
 
-WorldMesh SoleMesh(const FootSpec& foot, const Pose& X_WF, double lift_m) {
+WorldMesh SoleMesh(const Foot& foot, const Pose& X_WS, double lift_m) {
   WorldMesh mesh;
-  const double hx = foot.half_length_m, hy = foot.half_width_m;
-  for (const Eigen::Vector2d& c : {Eigen::Vector2d(hx, hy), Eigen::Vector2d(-hx, hy),
-                                   Eigen::Vector2d(-hx, -hy), Eigen::Vector2d(hx, -hy)}) {
-    mesh.vertices_W.push_back(X_WF.ToWorld(Eigen::Vector3d(c.x(), c.y(), lift_m)));
+  const std::vector<Eigen::Vector2d> outline_S = foot.FootprintOutline();
+  for (const Eigen::Vector2d& c : outline_S) {
+    mesh.vertices_W.push_back(X_WS.ToWorld(Eigen::Vector3d(c.x(), c.y(), lift_m)));
   }
-  mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
-  mesh.outline = {0, 1, 2, 3};
+  const int n = static_cast<int>(outline_S.size());
+  for (int i = 1; i + 1 < n; ++i) mesh.triangles.push_back({0, i, i + 1});
+  for (int i = 0; i < n; ++i) mesh.outline.push_back(i);
   return mesh;
 }
 

@@ -3,33 +3,27 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "foothold/contact/foot.h"
 #include "foothold/geometry/pose.h"
 #include "foothold/patch/patch.h"
 
 namespace foothold::internal {
 
 /// The foot of map["foot"] as ParseFoot reads it (foot_factory.h): "rect:LxW" (a sole L m long,
-/// W m wide) or "sphere:R".
-struct FootSpec {
-  enum class Type { kNone, kRectangle, kSphere };
-  Type type = Type::kNone;
-  double half_length_m = 0.0;  ///< Rectangle: L / 2.
-  double half_width_m = 0.0;   ///< Rectangle: W / 2.
-  double radius_m = 0.0;       ///< Sphere.
-};
-/// kNone when `foot` is missing or not understood.
-FootSpec ParseFootSpec(const nlohmann::json& foot);
+/// W m wide) or "sphere:R"; null when `foot` is missing or not understood.
+std::unique_ptr<Foot> ParseMapFoot(const nlohmann::json& foot);
 
 /// The patch of a map entry (PatchFromJson, patch_json.h), or nothing when its fields are
 /// missing or invalid.
 std::optional<Patch> PatchFromMapEntry(const nlohmann::json& entry);
-/// The contact pose X_WF of a map entry ("contact": {"pose": {"r", "t"}}), if any.
+/// The contact pose X_WS of a map entry ("contact": {"pose": {"r", "t"}}), if any.
 std::optional<Pose> ContactPose(const nlohmann::json& entry);
 /// The contact points of a map entry ("contact": {"points_world": [[x, y, z], ...]}).
 std::vector<Eigen::Vector3d> ContactPoints(const nlohmann::json& entry);
@@ -46,7 +40,8 @@ struct WorldMesh {
 /// boundary loop.
 WorldMesh PatchMesh(const Patch& patch, double lift_m, int resolution = 12);
 
-/// A rectangle sole: its four corners in the contact pose's xy plane, lifted along its z.
-WorldMesh SoleMesh(const FootSpec& foot, const Pose& X_WF, double lift_m);
+/// A flat sole: the foot's own footprint outline (Foot::FootprintOutline, convex) in the contact
+/// pose's xy plane, lifted along its z, as a triangle fan.
+WorldMesh SoleMesh(const Foot& foot, const Pose& X_WS, double lift_m);
 
 }  // namespace foothold::internal

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <optional>
 #include <vector>
@@ -181,8 +182,10 @@ void WritePngView(const std::filesystem::path& path, const PointCloud& cloud,
                             map["up"][2].get<double>());
     if (u.allFinite() && u.norm() > 0.0) up = u.normalized();
   }
-  const internal::FootSpec foot =
-      internal::ParseFootSpec(map.is_object() && map.contains("foot") ? map["foot"] : nullptr);
+  const std::unique_ptr<Foot> foot =
+      internal::ParseMapFoot(map.is_object() && map.contains("foot") ? map["foot"] : nullptr);
+  // A ball is drawn as a sphere of its footprint radius, a flat sole by its own outline.
+  const bool ball = foot && foot->Kind() == "sphere";
 
   // Bounds of the valid points and the patches.
   Eigen::AlignedBox3d bounds;
@@ -248,15 +251,15 @@ void WritePngView(const std::filesystem::path& path, const PointCloud& cloud,
       painter.Mesh(mesh, kPatchRed, true);
       painter.Outline(mesh, kPatchEdge);
     }
-    const std::optional<Pose> X_WF = internal::ContactPose(entries[i]);
-    if (X_WF && foot.type == internal::FootSpec::Type::kRectangle) {
-      const internal::WorldMesh sole = internal::SoleMesh(foot, *X_WF, 1.5 * lift);
+    const std::optional<Pose> X_WS = internal::ContactPose(entries[i]);
+    if (X_WS && foot && !ball) {
+      const internal::WorldMesh sole = internal::SoleMesh(*foot, *X_WS, 1.5 * lift);
       painter.Mesh(sole, kSoleGreen, false);
       painter.Outline(sole, kSoleEdge);
-    } else if (X_WF && foot.type == internal::FootSpec::Type::kSphere) {
-      const Eigen::Vector3d center =
-          X_WF->ToWorld(Eigen::Vector3d(0.0, 0.0, foot.radius_m + 1.5 * lift));
-      painter.Mesh(SphereMesh(center, foot.radius_m), kSoleGreen, true);
+    } else if (X_WS && foot) {
+      const double radius = foot->FootprintRadius();
+      const Eigen::Vector3d center = X_WS->ToWorld(Eigen::Vector3d(0.0, 0.0, radius + 1.5 * lift));
+      painter.Mesh(SphereMesh(center, radius), kSoleGreen, true);
     }
     for (const Eigen::Vector3d& p : internal::ContactPoints(entries[i]))
       contact_points.push_back(p);

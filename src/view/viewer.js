@@ -190,8 +190,8 @@
     return null;
   }
 
-  // The sole in the contact pose's frame F: a rectangle in F's xy plane, or a sphere whose lowest
-  // point (along -z_F) is F's origin.
+  // The sole in the contact pose's frame S: a rectangle in S's xy plane, or a sphere whose lowest
+  // point (along -z_S) is S's origin.
   function soleObject(foot, pose, lift) {
     const X = poseMatrix(pose.r, pose.t);
     const material = new THREE.MeshBasicMaterial({
@@ -215,7 +215,7 @@
       const edge = new THREE.BufferGeometry();
       edge.setAttribute('position', new THREE.BufferAttribute(positions, 3));
       group.add(new THREE.LineLoop(edge, new THREE.LineBasicMaterial({color: 0x0b5a19})));
-      // The sole's forward direction (+x_F).
+      // The sole's forward direction (+x_S).
       const arrow = new THREE.BufferGeometry().setFromPoints(
           [new THREE.Vector3(0, 0, lift), new THREE.Vector3(foot.hx, 0, lift)]);
       group.add(new THREE.Line(arrow, new THREE.LineBasicMaterial({color: 0x0b5a19})));

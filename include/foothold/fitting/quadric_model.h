@@ -2,8 +2,8 @@
 // upright hemispheres (Eq. 5) and circular half-cylinders (Eq. 6).
 //
 // Parameters b = (K, r, c) in R^9: curvatures K = (Kx, Ky, Kz) (1/m), the rotation vector r
-// (radians) of the local frame L and its origin c (m), both in the frame F the points are given
-// in. A point p_F has local coordinates q = (x, y, z) = R(r)^T (p_F - c) and residual
+// (radians) of the local frame L and its origin c (m), both in the frame P the points are given
+// in. A point p_P has local coordinates q = (x, y, z) = R(r)^T (p_P - c) and residual
 //
 //     f(b, p) = Kx x^2 + Ky y^2 + Kz z^2 - 2 z        (m).
 //

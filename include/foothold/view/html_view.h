@@ -18,7 +18,7 @@
 //                 "boundary": "circle" | "ellipse" | "rectangle" | "quad" (boundary.h),
 //                 "k": [...], "d": [...], "r": [rx, ry, rz] (X_WL rotation vector),
 //                 "t": [x, y, z] (X_WL translation),
-//                 "contact": {"pose": {"r": [...], "t": [...]} (X_WF, the sole frame),
+//                 "contact": {"pose": {"r": [...], "t": [...]} (X_WS, the sole frame),
 //                             "points_world": [[x, y, z], ...], "type": ...},
 //                 ... any other fields (residual, score, yaw intervals ...): shown on click}]}
 // Patches whose parameters are missing or invalid are left out of the drawing (the page counts
