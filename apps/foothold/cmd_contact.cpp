@@ -53,18 +53,13 @@ bool RunContact(const ContactArgs& args) {
     cloud = ReadCloud(args.cloud);
     query.cloud_W = std::span<const Eigen::Vector3f>(cloud.points);
   }
-  nlohmann::json out;
-  out["foot"] = foot->Description();
-  out["contacts"] = nlohmann::json::array();
+  std::vector<ContactAnalysis> analyses;
   bool any = false;
-  for (std::size_t i = 0; i < file.patches.size(); ++i) {
-    const ContactAnalysis analysis = AnalyzeContact(file.patches[i].patch, *foot, query);
-    any = any || analysis.contact.has_value();
-    nlohmann::json j = ContactToJson(analysis);
-    j["patch"] = i;
-    out["contacts"].push_back(std::move(j));
+  for (const PatchRecord& record : file.patches) {
+    analyses.push_back(AnalyzeContact(record.patch, *foot, query));
+    any = any || analyses.back().contact.has_value();
   }
-  std::cout << out.dump(2) << "\n";
+  std::cout << ContactDocumentToJson(*foot, analyses).dump(2) << "\n";
   return any;
 }
 

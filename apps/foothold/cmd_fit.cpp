@@ -88,15 +88,9 @@ void RunFit(const FitArgs& args) {
     fits = FitAtSeeds(cloud, index, seeds_W, options);
   }
 
-  nlohmann::json out;
-  out["cloud"] = args.cloud.path;
-  out["radius"] = args.whole ? nlohmann::json(nullptr) : nlohmann::json(options.radius_m);
-  out["viewpoint"] = {fit.viewpoint_W.x(), fit.viewpoint_W.y(), fit.viewpoint_W.z()};
-  out["patches"] = nlohmann::json::array();
-  out["failed"] = nlohmann::json::array();
-  for (const SeedFit& f : fits) {
-    (f.fit.patch.has_value() ? out["patches"] : out["failed"]).push_back(SeedFitToJson(f));
-  }
+  const nlohmann::json out = FitDocumentToJson(
+      args.cloud.path, args.whole ? std::nullopt : std::optional<double>(options.radius_m),
+      fit.viewpoint_W, fits);
   const std::string text = out.dump(2) + "\n";
   if (args.out.empty()) {
     std::cout << text;

@@ -184,6 +184,14 @@ void BindFeet(py::module_& m) {
 
 void BindAnalysis(py::module_& m) {
   m.def(
+      "contact_document_to_json",
+      [](const Foot& foot, const std::vector<ContactAnalysis>& analyses) {
+        return ToPython(ContactDocumentToJson(foot, analyses));
+      },
+      py::arg("foot"), py::arg("analyses"),
+      "The document `foothold contact` prints, as a dict: {'foot', 'contacts': [each analysis's "
+      "to_json() with 'patch': its index]}.");
+  m.def(
       "analyze_contact",
       [](const Patch& patch, const Foot& foot, std::optional<double> yaw_rad,
          std::optional<Eigen::Vector3d> heading_W, const Eigen::Vector2d& offset_L,

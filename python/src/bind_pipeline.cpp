@@ -265,6 +265,15 @@ void BindSeedFits(py::module_& m) {
       "Raises ValueError if options are invalid, a seed is not finite, or `index` was built "
       "over a cloud of a different size.");
   m.def(
+      "fit_document_to_json",
+      [](const std::string& cloud, std::optional<double> radius_m,
+         const Eigen::Vector3d& viewpoint_W, const std::vector<SeedFit>& fits) {
+        return ToPython(FitDocumentToJson(cloud, radius_m, viewpoint_W, fits));
+      },
+      py::arg("cloud"), py::arg("radius_m"), py::arg("viewpoint_W"), py::arg("fits"),
+      "The document `foothold fit` writes, as a dict: {'cloud', 'radius' (None: a whole-cloud "
+      "fit), 'viewpoint', 'patches' (the fits with a patch), 'failed' (those without)}.");
+  m.def(
       "fit_whole_cloud",
       [](const py::object& cloud, const FitOptions& options) {
         PointCloud storage;

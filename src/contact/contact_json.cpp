@@ -144,6 +144,18 @@ nlohmann::json ContactToJson(const ContactAnalysis& analysis) {
   return j;
 }
 
+nlohmann::json ContactDocumentToJson(const Foot& foot, std::span<const ContactAnalysis> analyses) {
+  nlohmann::json out;
+  out["foot"] = foot.Description();
+  out["contacts"] = nlohmann::json::array();
+  for (std::size_t i = 0; i < analyses.size(); ++i) {
+    nlohmann::json j = ContactToJson(analyses[i]);
+    j["patch"] = i;
+    out["contacts"].push_back(std::move(j));
+  }
+  return out;
+}
+
 nlohmann::json FootprintCheckToJson(const FootprintCheck& check) {
   return {{"cells", check.cells},
           {"unseen", check.unseen},

@@ -131,4 +131,19 @@ nlohmann::json SeedFitToJson(const SeedFit& seed_fit) {
   return out;
 }
 
+nlohmann::json FitDocumentToJson(std::string_view cloud, std::optional<double> radius_m,
+                                 const Eigen::Vector3d& viewpoint_W,
+                                 std::span<const SeedFit> fits) {
+  nlohmann::json out;
+  out["cloud"] = std::string(cloud);
+  out["radius"] = radius_m ? nlohmann::json(*radius_m) : nlohmann::json(nullptr);
+  out["viewpoint"] = internal::JsonArray(viewpoint_W);
+  out["patches"] = nlohmann::json::array();
+  out["failed"] = nlohmann::json::array();
+  for (const SeedFit& f : fits) {
+    (f.fit.patch.has_value() ? out["patches"] : out["failed"]).push_back(SeedFitToJson(f));
+  }
+  return out;
+}
+
 }  // namespace foothold

@@ -117,5 +117,23 @@ TEST(FootprintCheckJson, RoundTripsAndNamesBadFields) {
   }
 }
 
+TEST(ContactDocumentToJson, ListsEachAnalysisWithItsPatchIndex) {
+  const RectangularFoot sole(0.2, 0.1);
+  const std::vector<ContactAnalysis> analyses = {
+      AnalyzeContact(Patch(SurfaceType::kPlane, {0, 0}, Boundary::Circle(0.15), kTilted), sole,
+                     ContactQuery{}),
+      AnalyzeContact(Patch(SurfaceType::kPlane, {0, 0}, Boundary::Circle(0.05), kTilted), sole,
+                     ContactQuery{})};
+  const nlohmann::json doc = ContactDocumentToJson(sole, analyses);
+  EXPECT_EQ(doc["foot"], "rect:0.2x0.1");
+  ASSERT_EQ(doc["contacts"].size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    nlohmann::json expected = ContactToJson(analyses[i]);
+    expected["patch"] = i;
+    EXPECT_EQ(doc["contacts"][i], expected);
+  }
+  EXPECT_TRUE(doc["contacts"][1]["contact"].is_null());
+}
+
 }  // namespace
 }  // namespace foothold

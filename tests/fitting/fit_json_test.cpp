@@ -3,6 +3,7 @@
 #include "foothold/fitting/fit_json.h"
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -140,6 +141,20 @@ TEST(FitSummaryJson, BadFieldsThrowNamingThem) {
   j = good;
   j["valid"] = false;
   EXPECT_NE(message(j).find("patches[1].rejected_by = (missing)"), std::string::npos) << message(j);
+}
+
+TEST(FitDocumentToJson, ListsFitsWithAPatchAndWithout) {
+  FitOptions options;
+  options.viewpoint_W = {0.0, 0.0, 1.0};
+  const std::vector<SeedFit> fits = {FitOf(Bowl(1e-4), options),
+                                     FitOf({{0, 0, 0}, {1, 0, 0}}, FitOptions{})};
+  const nlohmann::json doc = FitDocumentToJson("a.pcd", 0.12, {0.0, 0.0, 1.0}, fits);
+  EXPECT_EQ(doc["cloud"], "a.pcd");
+  EXPECT_EQ(doc["radius"], 0.12);
+  EXPECT_EQ(doc["viewpoint"], nlohmann::json({0.0, 0.0, 1.0}));
+  EXPECT_EQ(doc["patches"], nlohmann::json::array({SeedFitToJson(fits[0])}));
+  EXPECT_EQ(doc["failed"], nlohmann::json::array({SeedFitToJson(fits[1])}));
+  EXPECT_TRUE(FitDocumentToJson("a.pcd", std::nullopt, {0.0, 0.0, 0.0}, {})["radius"].is_null());
 }
 
 }  // namespace

@@ -97,3 +97,14 @@ def test_yaw_intervals_and_support_polygons():
     assert foothold.disk_contained(square, 0.1, [0, 0]) and not foothold.disk_contained(square, 0.11, [0, 0])
     support = foothold.compute_support_polygon(np.array([[0, 0], [1, 0], [0, 1], [0.2, 0.2]]))
     assert support.vertices_S.shape == (3, 2) and support.area_m2 == pytest.approx(0.5)
+
+
+def test_contact_document_lists_each_analysis_with_its_patch_index():
+    foot = foothold.parse_foot("rect:0.2x0.1")
+    patches = [foothold.Patch(foothold.SurfaceType.plane, [0, 0], foothold.Boundary.circle(r),
+                              foothold.Pose([0, 0, 0], [0, 0, 0])) for r in (0.15, 0.05)]
+    analyses = [foothold.analyze_contact(p, foot) for p in patches]
+    doc = foothold.contact_document_to_json(foot, analyses)
+    assert doc["foot"] == foot.description()
+    assert doc["contacts"] == [dict(a.to_json(), patch=i) for i, a in enumerate(analyses)]
+    assert doc["contacts"][1]["contact"] is None

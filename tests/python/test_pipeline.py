@@ -137,6 +137,9 @@ def test_fit_at_seeds_matches_foothold_fit(real_data, cli, tmp_path):
     fits = foothold.fit_at_seeds(cloud, foothold.NeighborhoodIndex(cloud), seeds, options)
     assert [f.to_json() for f in fits if f.fit.patch is not None] == expected["patches"]
     assert [f.to_json() for f in fits if f.fit.patch is None] == expected["failed"]
+    # The whole document, as the library assembles it for the CLI.
+    assert foothold.fit_document_to_json(str(path), expected["radius"], STEPS_SENSOR,
+                                         fits) == expected
     # 35 fits with a patch (accepted or not) and 5 without, when this test was written.
     assert (len(expected["patches"]), len(expected["failed"])) == (35, 5)
 

@@ -25,12 +25,14 @@
 // `patches[2].contact.pose.t[1] = "a": must be a number`.
 #pragma once
 
+#include <span>
 #include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "foothold/contact/contact_analysis.h"
+#include "foothold/contact/foot.h"
 #include "foothold/contact/footprint_check.h"
 #include "foothold/contact/yaw_intervals.h"
 
@@ -38,6 +40,11 @@ namespace foothold {
 
 /// The JSON form above.
 nlohmann::json ContactToJson(const ContactAnalysis& analysis);
+
+/// The document `foothold contact` prints for one foot on the patches of a patch file:
+///   {"foot": "<Foot::Description>", "contacts": [...]}
+/// with analyses[i]'s JSON form above and "patch": i (its patch's index) for each analysis.
+nlohmann::json ContactDocumentToJson(const Foot& foot, std::span<const ContactAnalysis> analyses);
 
 /// The contact object above (the "contact" of ContactToJson).
 nlohmann::json ContactToJson(const Contact& contact);

@@ -19,6 +19,8 @@
 // Numbers are written in the shortest round-trip form; NaN is written as null.
 #pragma once
 
+#include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -43,6 +45,14 @@ nlohmann::json FitSummaryToJson(const FitSummary& summary);
 ///     missing field, a wrong type, an unknown fit_status or test, or "rejected_by" present
 ///     exactly when "valid" is true.
 FitSummary FitSummaryFromJson(const nlohmann::json& json, std::string_view path = "");
+
+/// The document `foothold fit` writes:
+///   {"cloud": "<the cloud's source>", "radius": m | null (null: one fit to the whole cloud),
+///    "viewpoint": [x, y, z] (m), "patches": [...], "failed": [...]}
+/// with each fit's SeedFitToJson under "patches" when it produced a patch (a patch file: `foothold
+/// contact --patch` reads it) or under "failed" when it did not, in the order of `fits`.
+nlohmann::json FitDocumentToJson(std::string_view cloud, std::optional<double> radius_m,
+                                 const Eigen::Vector3d& viewpoint_W, std::span<const SeedFit> fits);
 
 /// Whether `key` is one of the summary's fields above.
 bool IsFitSummaryField(const std::string& key);
