@@ -50,20 +50,13 @@ double NeighborhoodRadius(const FitArgs& args) {
 
 // The seeds: the given points snapped to the cloud, or spread seeds.
 std::vector<Eigen::Vector3d> Seeds(const FitArgs& args, const PointCloud& cloud) {
-  std::vector<Eigen::Vector3d> seeds_W;
   if (!args.seeds.empty()) {
     std::vector<Eigen::Vector3d> given_W;
     for (const std::string& text : args.seeds) given_W.push_back(ParseVector3(text, "--seed"));
-    for (const SnappedPoint& s : SnapToCloud(cloud, given_W)) {
-      seeds_W.push_back(cloud.points[s.index].cast<double>());
-    }
-    return seeds_W;
+    return SnappedSeedPoints(cloud, given_W);
   }
-  for (const std::size_t i :
-       SpreadSeeds(cloud, args.seed_count.value_or(kDefaultSeedCount), args.random_seed)) {
-    seeds_W.push_back(cloud.points[i].cast<double>());
-  }
-  return seeds_W;
+  return SeedPoints(
+      cloud, SpreadSeeds(cloud, args.seed_count.value_or(kDefaultSeedCount), args.random_seed));
 }
 
 void RunFit(const FitArgs& args) {

@@ -150,6 +150,25 @@ double NeighborhoodRadiusForFootprint(double footprint_radius_m) {
   return 1.1 * footprint_radius_m;
 }
 
+std::vector<Eigen::Vector3d> SeedPoints(const PointCloud& cloud,
+                                        std::span<const std::size_t> indices) {
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(indices.size());
+  for (std::size_t k = 0; k < indices.size(); ++k) {
+    RequireValue(indices[k] < cloud.points.size(), "indices[" + std::to_string(k) + "]", indices[k],
+                 "must be < the number of cloud points");
+    out.push_back(cloud.points[indices[k]].cast<double>());
+  }
+  return out;
+}
+
+std::vector<Eigen::Vector3d> SnappedSeedPoints(const PointCloud& cloud,
+                                               std::span<const Eigen::Vector3d> points) {
+  std::vector<std::size_t> indices;
+  for (const SnappedPoint& s : SnapToCloud(cloud, points)) indices.push_back(s.index);
+  return SeedPoints(cloud, indices);
+}
+
 std::vector<SnappedPoint> SnapToCloud(const PointCloud& cloud,
                                       std::span<const Eigen::Vector3d> points) {
   std::vector<SnappedPoint> out;

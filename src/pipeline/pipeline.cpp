@@ -74,11 +74,7 @@ std::vector<Eigen::Vector3d> SpreadSeedPoints(const PointCloud& cloud, std::size
   }
   subset.width = static_cast<std::uint32_t>(subset.points.size());
   subset.height = 1;
-  std::vector<Eigen::Vector3d> seeds_W;
-  for (const std::size_t i : SpreadSeeds(subset, options.seed_count, options.random_seed)) {
-    seeds_W.push_back(subset.points[i].cast<double>());
-  }
-  return seeds_W;
+  return SeedPoints(subset, SpreadSeeds(subset, options.seed_count, options.random_seed));
 }
 
 std::vector<Eigen::Vector3d> PickSeeds(const PointCloud& cloud, const NeighborhoodIndex& index,
@@ -86,12 +82,7 @@ std::vector<Eigen::Vector3d> PickSeeds(const PointCloud& cloud, const Neighborho
                                        const Eigen::Vector3d& viewpoint_W, double radius_m) {
   std::vector<Eigen::Vector3d> seeds_W;
   if (index.valid_count() == 0) return seeds_W;
-  if (!options.seed_points_W.empty()) {
-    for (const SnappedPoint& s : SnapToCloud(cloud, options.seed_points_W)) {
-      seeds_W.push_back(cloud.points[s.index].cast<double>());
-    }
-    return seeds_W;
-  }
+  if (!options.seed_points_W.empty()) return SnappedSeedPoints(cloud, options.seed_points_W);
   const bool dense = options.seed_method == SeedMethod::kDense;
   if (options.seed_count == 0 && !dense) return seeds_W;
   switch (options.seed_method) {

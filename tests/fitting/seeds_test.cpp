@@ -75,6 +75,25 @@ TEST(SnapToCloud, FindsANearestValidPoint) {
   }
 }
 
+TEST(SnappedSeedPoints, AreTheCloudPointsSnappedTo) {
+  std::mt19937_64 rng(3);
+  const PointCloud cloud = RandomCloud(500, rng);
+  const std::vector<Eigen::Vector3d> user = {{0.1, -0.2, 0.3}, {1.0, 1.0, -1.0}};
+  const std::vector<SnappedPoint> snapped = SnapToCloud(cloud, user);
+  const std::vector<Eigen::Vector3d> seeds_W = SnappedSeedPoints(cloud, user);
+  ASSERT_EQ(seeds_W.size(), user.size());
+  for (std::size_t i = 0; i < user.size(); ++i) {
+    EXPECT_EQ(seeds_W[i], cloud.points[snapped[i].index].cast<double>());
+  }
+  const std::vector<std::size_t> indices = {4, 0, 4};  // valid points (every 10th from 3 is NaN)
+  const std::vector<Eigen::Vector3d> points_W = SeedPoints(cloud, indices);
+  ASSERT_EQ(points_W.size(), 3u);
+  EXPECT_EQ(points_W[0], cloud.points[4].cast<double>());
+  EXPECT_EQ(points_W[1], cloud.points[0].cast<double>());
+  const std::vector<std::size_t> beyond = {cloud.points.size()};
+  EXPECT_THROW(SeedPoints(cloud, beyond), std::invalid_argument);
+}
+
 TEST(SnapToCloud, BadInputs) {
   std::mt19937_64 rng(2);
   const PointCloud cloud = RandomCloud(100, rng);

@@ -46,6 +46,18 @@ struct SnappedPoint {
 std::vector<SnappedPoint> SnapToCloud(const PointCloud& cloud,
                                       std::span<const Eigen::Vector3d> points);
 
+/// The seed points of `indices` into cloud.points (m, cloud frame, as doubles), in order: what
+/// a fit at a seed takes (seed_fit.h) from a seed selection that gives indices.
+/// @throws std::invalid_argument naming the first index >= cloud.points.size().
+std::vector<Eigen::Vector3d> SeedPoints(const PointCloud& cloud,
+                                        std::span<const std::size_t> indices);
+
+/// The seed points of user points: each of `points` snapped to the cloud (SnapToCloud), as the
+/// cloud point it snapped to (`foothold fit --seed` and PipelineOptions::seed_points_W).
+/// @throws std::invalid_argument as SnapToCloud.
+std::vector<Eigen::Vector3d> SnappedSeedPoints(const PointCloud& cloud,
+                                               std::span<const Eigen::Vector3d> points);
+
 /// `count` seeds spread evenly over the valid points of `cloud` by farthest-point sampling:
 /// the first is a valid point drawn with std::mt19937_64(random_seed) (the engine's first output
 /// modulo the number of valid points, so the same on every platform), and each next one is the
