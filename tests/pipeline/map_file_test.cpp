@@ -94,5 +94,25 @@ TEST_F(MapFileTest, RoundTrips) {
   std::filesystem::remove_all(dir);
 }
 
+// A foothold's typed parts are read back as strictly as they are written: a bad field is named
+// by its JSON path, after the file.
+TEST_F(MapFileTest, ABadFootholdFieldIsNamed) {
+  ASSERT_FALSE(json_["patches"].empty());
+  nlohmann::json bent = json_;
+  bent["patches"][0]["contact"]["pose"]["t"][1] = "a";
+  const std::filesystem::path dir = test::MakeTempDir("map_file_bad");
+  std::ofstream(dir / "bent.json") << bent.dump();
+  try {
+    ReadMapFile(dir / "bent.json");
+    ADD_FAILURE() << "no throw";
+  } catch (const ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "bent.json: patches[0].contact.pose.t[1] = \"a\": must be a number"),
+              std::string::npos)
+        << e.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace foothold
