@@ -1,6 +1,6 @@
 // foothold fit CLOUD [--seed X,Y,Z]... [--seeds N] [--radius R | --foot SPEC] [--whole]
 //                    [--surface ...] [--boundary ...] [--viewpoint X,Y,Z] [--out FILE] ...
-// Fits and validates a patch at each seed of a cloud, as JSON (io/fit_json.h).
+// Fits and validates a patch at each seed of a cloud, as JSON (fitting/fit_json.h).
 
 #include <iostream>
 #include <memory>
@@ -14,9 +14,9 @@
 #include "commands.h"
 #include "foothold/common/error.h"
 #include "foothold/contact/foot_factory.h"
+#include "foothold/fitting/fit_json.h"
 #include "foothold/fitting/seed_fit.h"
 #include "foothold/fitting/seeds.h"
-#include "foothold/io/fit_json.h"
 
 namespace foothold::cli {
 namespace {
@@ -50,20 +50,13 @@ double NeighborhoodRadius(const FitArgs& args) {
 
 // The seeds: the given points snapped to the cloud, or spread seeds.
 std::vector<Eigen::Vector3d> Seeds(const FitArgs& args, const PointCloud& cloud) {
-  std::vector<Eigen::Vector3d> seeds_W;
   if (!args.seeds.empty()) {
     std::vector<Eigen::Vector3d> given_W;
     for (const std::string& text : args.seeds) given_W.push_back(ParseVector3(text, "--seed"));
-    for (const SnappedPoint& s : SnapToCloud(cloud, given_W)) {
-      seeds_W.push_back(cloud.points[s.index].cast<double>());
-    }
-    return seeds_W;
+    return SnappedSeedPoints(cloud, given_W);
   }
-  for (const std::size_t i :
-       SpreadSeeds(cloud, args.seed_count.value_or(kDefaultSeedCount), args.random_seed)) {
-    seeds_W.push_back(cloud.points[i].cast<double>());
-  }
-  return seeds_W;
+  return SeedPoints(
+      cloud, SpreadSeeds(cloud, args.seed_count.value_or(kDefaultSeedCount), args.random_seed));
 }
 
 void RunFit(const FitArgs& args) {
@@ -88,15 +81,9 @@ void RunFit(const FitArgs& args) {
     fits = FitAtSeeds(cloud, index, seeds_W, options);
   }
 
-  nlohmann::json out;
-  out["cloud"] = args.cloud.path;
-  out["radius"] = args.whole ? nlohmann::json(nullptr) : nlohmann::json(options.radius_m);
-  out["viewpoint"] = {fit.viewpoint_W.x(), fit.viewpoint_W.y(), fit.viewpoint_W.z()};
-  out["patches"] = nlohmann::json::array();
-  out["failed"] = nlohmann::json::array();
-  for (const SeedFit& f : fits) {
-    (f.fit.patch.has_value() ? out["patches"] : out["failed"]).push_back(SeedFitToJson(f));
-  }
+  const nlohmann::json out = FitDocumentToJson(
+      args.cloud.path, args.whole ? std::nullopt : std::optional<double>(options.radius_m),
+      fit.viewpoint_W, fits);
   const std::string text = out.dump(2) + "\n";
   if (args.out.empty()) {
     std::cout << text;

@@ -9,6 +9,7 @@
 
 #include "bindings.h"
 #include "convert.h"
+#include "foothold/cloud/point_cloud.h"
 #include "foothold/common/error.h"
 #include "foothold/contact/contact_analysis.h"
 #include "foothold/contact/contact_json.h"
@@ -21,7 +22,6 @@
 #include "foothold/contact/spherical_foot.h"
 #include "foothold/contact/support_polygon.h"
 #include "foothold/contact/yaw_intervals.h"
-#include "foothold/io/point_cloud.h"
 
 namespace foothold::python {
 namespace {
@@ -183,6 +183,14 @@ void BindFeet(py::module_& m) {
 }
 
 void BindAnalysis(py::module_& m) {
+  m.def(
+      "contact_document_to_json",
+      [](const Foot& foot, const std::vector<ContactAnalysis>& analyses) {
+        return ToPython(ContactDocumentToJson(foot, analyses));
+      },
+      py::arg("foot"), py::arg("analyses"),
+      "The document `foothold contact` prints, as a dict: {'foot', 'contacts': [each analysis's "
+      "to_json() with 'patch': its index]}.");
   m.def(
       "analyze_contact",
       [](const Patch& patch, const Foot& foot, std::optional<double> yaw_rad,

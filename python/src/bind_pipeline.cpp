@@ -11,12 +11,12 @@
 
 #include "bindings.h"
 #include "convert.h"
+#include "foothold/cloud/point_cloud.h"
 #include "foothold/common/error.h"
 #include "foothold/contact/foot.h"
+#include "foothold/fitting/fit_json.h"
 #include "foothold/fitting/neighborhood.h"
 #include "foothold/fitting/seed_fit.h"
-#include "foothold/io/fit_json.h"
-#include "foothold/io/point_cloud.h"
 #include "foothold/map/score.h"
 #include "foothold/pipeline/config.h"
 #include "foothold/pipeline/map_file.h"
@@ -264,6 +264,15 @@ void BindSeedFits(py::module_& m) {
       "or an (N, 3) or (H, W, 3) array), subsampled by neighborhood_max_points, and fit_patch. "
       "Raises ValueError if options are invalid, a seed is not finite, or `index` was built "
       "over a cloud of a different size.");
+  m.def(
+      "fit_document_to_json",
+      [](const std::string& cloud, std::optional<double> radius_m,
+         const Eigen::Vector3d& viewpoint_W, const std::vector<SeedFit>& fits) {
+        return ToPython(FitDocumentToJson(cloud, radius_m, viewpoint_W, fits));
+      },
+      py::arg("cloud"), py::arg("radius_m"), py::arg("viewpoint_W"), py::arg("fits"),
+      "The document `foothold fit` writes, as a dict: {'cloud', 'radius' (None: a whole-cloud "
+      "fit), 'viewpoint', 'patches' (the fits with a patch), 'failed' (those without)}.");
   m.def(
       "fit_whole_cloud",
       [](const py::object& cloud, const FitOptions& options) {

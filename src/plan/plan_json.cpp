@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "foothold/common/error.h"
-#include "foothold/io/patch_json.h"
+#include "foothold/patch/patch_json.h"
 
 namespace foothold {
 namespace {

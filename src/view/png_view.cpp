@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -208,8 +209,10 @@ void WritePngView(const std::filesystem::path& path, const PointCloud& cloud,
                             map["up"][2].get<double>());
     if (u.allFinite() && u.norm() > 0.0) up = u.normalized();
   }
-  const internal::FootSpec foot =
-      internal::ParseFootSpec(map.is_object() && map.contains("foot") ? map["foot"] : nullptr);
+  const std::unique_ptr<Foot> foot =
+      internal::ParseMapFoot(map.is_object() && map.contains("foot") ? map["foot"] : nullptr);
+  // A ball is drawn as a sphere of its footprint radius, a flat sole by its own outline.
+  const bool ball = foot && foot->Kind() == "sphere";
 
   // Bounds of the valid points and the patches.
   Eigen::AlignedBox3d bounds;
@@ -281,7 +284,7 @@ void WritePngView(const std::filesystem::path& path, const PointCloud& cloud,
       painter.Mesh(mesh, kPatchRed, true);
       painter.Outline(mesh, kPatchEdge);
     }
-    const std::optional<Pose> X_WF = internal::ContactPose(entries[i]);
+    const std::optional<Pose> X_WS = internal::ContactPose(entries[i]);
     // A plan's steps carry their foot ("side") and number ("step").
     const nlohmann::json& entry = entries[i];
     const std::string side =
@@ -291,18 +294,18 @@ void WritePngView(const std::filesystem::path& path, const PointCloud& cloud,
     const internal::Rgb sole_color = side == "left"    ? kLeftBlue
                                      : side == "right" ? kRightOrange
                                                        : kSoleGreen;
-    if (X_WF && foot.type == internal::FootSpec::Type::kRectangle) {
-      const internal::WorldMesh sole = internal::SoleMesh(foot, *X_WF, 1.5 * lift);
+    if (X_WS && foot && !ball) {
+      const internal::WorldMesh sole = internal::SoleMesh(*foot, *X_WS, 1.5 * lift);
       painter.Mesh(sole, sole_color, false);
       painter.Outline(sole, kSoleEdge);
-    } else if (X_WF && foot.type == internal::FootSpec::Type::kSphere) {
-      const Eigen::Vector3d center =
-          X_WF->ToWorld(Eigen::Vector3d(0.0, 0.0, foot.radius_m + 1.5 * lift));
-      painter.Mesh(SphereMesh(center, foot.radius_m), sole_color, true);
+    } else if (X_WS && foot) {
+      const double radius = foot->FootprintRadius();
+      const Eigen::Vector3d center = X_WS->ToWorld(Eigen::Vector3d(0.0, 0.0, radius + 1.5 * lift));
+      painter.Mesh(SphereMesh(center, radius), sole_color, true);
     }
-    if (X_WF && entry.is_object() && entry.contains("step") && entry["step"].is_number_integer() &&
+    if (X_WS && entry.is_object() && entry.contains("step") && entry["step"].is_number_integer() &&
         entry["step"].get<int>() >= 0) {
-      labels.push_back({X_WF->ToWorld(Eigen::Vector3d(0.0, 0.0, 6.0 * lift)),
+      labels.push_back({X_WS->ToWorld(Eigen::Vector3d(0.0, 0.0, 6.0 * lift)),
                         entry["step"].get<int>(), sole_color});
     }
     for (const Eigen::Vector3d& p : internal::ContactPoints(entries[i]))

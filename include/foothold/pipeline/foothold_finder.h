@@ -16,10 +16,10 @@
 
 #include <Eigen/Core>
 
+#include "foothold/cloud/point_cloud.h"
 #include "foothold/contact/foot.h"
 #include "foothold/fitting/neighborhood.h"
 #include "foothold/fitting/seed_fit.h"
-#include "foothold/io/point_cloud.h"
 #include "foothold/pipeline/gravity.h"
 #include "foothold/pipeline/pipeline.h"
 #include "foothold/pipeline/pipeline_options.h"

@@ -18,7 +18,7 @@
 //                 "boundary": "circle" | "ellipse" | "rectangle" | "quad" (boundary.h),
 //                 "k": [...], "d": [...], "r": [rx, ry, rz] (X_WL rotation vector),
 //                 "t": [x, y, z] (X_WL translation),
-//                 "contact": {"pose": {"r": [...], "t": [...]} (X_WF, the sole frame),
+//                 "contact": {"pose": {"r": [...], "t": [...]} (X_WS, the sole frame),
 //                             "points_world": [[x, y, z], ...], "type": ...},
 //                 "side": "left" | "right"   (a footstep plan's step: its sole in blue or
 //                                              orange instead of green),
@@ -33,7 +33,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "foothold/io/point_cloud.h"
+#include "foothold/cloud/point_cloud.h"
 
 namespace foothold {
 

@@ -1,11 +1,11 @@
-#include "foothold/io/fit_json.h"
+#include "foothold/fitting/fit_json.h"
 
 #include <array>
 
 #include "common/enum_text.h"
 #include "common/json_fields.h"
 #include "foothold/common/error.h"
-#include "foothold/io/patch_json.h"
+#include "foothold/patch/patch_json.h"
 
 namespace foothold {
 namespace {
@@ -128,6 +128,21 @@ nlohmann::json SeedFitToJson(const SeedFit& seed_fit) {
       seed_fit.fit.patch.has_value() ? PatchToJson(*seed_fit.fit.patch) : nlohmann::json::object();
   const nlohmann::json summary = FitSummaryToJson(SummarizeFit(seed_fit));
   for (const auto& [key, value] : summary.items()) out[key] = value;
+  return out;
+}
+
+nlohmann::json FitDocumentToJson(std::string_view cloud, std::optional<double> radius_m,
+                                 const Eigen::Vector3d& viewpoint_W,
+                                 std::span<const SeedFit> fits) {
+  nlohmann::json out;
+  out["cloud"] = std::string(cloud);
+  out["radius"] = radius_m ? nlohmann::json(*radius_m) : nlohmann::json(nullptr);
+  out["viewpoint"] = internal::JsonArray(viewpoint_W);
+  out["patches"] = nlohmann::json::array();
+  out["failed"] = nlohmann::json::array();
+  for (const SeedFit& f : fits) {
+    (f.fit.patch.has_value() ? out["patches"] : out["failed"]).push_back(SeedFitToJson(f));
+  }
   return out;
 }
 
