@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/json_fields.h"
 #include "foothold/common/error.h"
 #include "foothold/patch/patch_json.h"
 #include "io/file_bytes.h"
@@ -12,17 +13,6 @@ namespace foothold {
 namespace {
 
 using nlohmann::json;
-
-std::string Index(std::string_view path, std::size_t i) {
-  return std::string(path) + "[" + std::to_string(i) + "]";
-}
-
-// The JSON text of a value for an error message, shortened if long.
-std::string Show(const json& value) {
-  std::string text = value.dump();
-  if (text.size() > 60) text = text.substr(0, 57) + "...";
-  return text;
-}
 
 [[noreturn]] void ThrowParse(std::string_view source, const std::string& message) {
   throw ParseError(std::string(source) + ": " + message);
@@ -33,9 +23,11 @@ std::string Show(const json& value) {
 json PatchRecordToJson(const PatchRecord& record) {
   json out = PatchToJson(record.patch);
   if (record.extra.is_null()) return out;
-  if (!record.extra.is_object()) ThrowInvalid("extra", Show(record.extra), "must be a JSON object");
+  if (!record.extra.is_object())
+    ThrowInvalid("extra", internal::ShowJson(record.extra), "must be a JSON object");
   for (const auto& [key, value] : record.extra.items()) {
-    if (IsPatchField(key)) ThrowInvalid("extra." + key, Show(value), "is a patch field, not extra");
+    if (IsPatchField(key))
+      ThrowInvalid("extra." + key, internal::ShowJson(value), "is a patch field, not extra");
     out[key] = value;
   }
   return out;
@@ -63,15 +55,15 @@ PatchFile ParsePatches(std::string_view text, std::string_view source) {
   try {
     if (root.is_array()) {
       for (std::size_t i = 0; i < root.size(); ++i) {
-        file.patches.push_back(PatchRecordFromJson(root[i], Index("", i)));
+        file.patches.push_back(PatchRecordFromJson(root[i], internal::JsonIndex("", i)));
       }
     } else if (root.is_object() && root.contains("patches")) {
       const json& patches = root["patches"];
       if (!patches.is_array()) {
-        ThrowInvalid("patches", Show(patches), "must be an array of patches");
+        ThrowInvalid("patches", internal::ShowJson(patches), "must be an array of patches");
       }
       for (std::size_t i = 0; i < patches.size(); ++i) {
-        file.patches.push_back(PatchRecordFromJson(patches[i], Index("patches", i)));
+        file.patches.push_back(PatchRecordFromJson(patches[i], internal::JsonIndex("patches", i)));
       }
       for (const auto& [key, value] : root.items()) {
         if (key != "patches") file.extra[key] = value;
@@ -79,7 +71,7 @@ PatchFile ParsePatches(std::string_view text, std::string_view source) {
     } else if (root.is_object()) {
       file.patches.push_back(PatchRecordFromJson(root, ""));
     } else {
-      ThrowInvalid("the top level", Show(root),
+      ThrowInvalid("the top level", internal::ShowJson(root),
                    "must be a patch object, an array of patches or {\"patches\": [...]}");
     }
   } catch (const std::invalid_argument& e) {
@@ -96,10 +88,11 @@ std::string FormatPatches(const PatchFile& file) {
   json root = json::object();
   if (!file.extra.is_null()) {
     if (!file.extra.is_object())
-      ThrowInvalid("PatchFile.extra", Show(file.extra), "must be a JSON object");
+      ThrowInvalid("PatchFile.extra", internal::ShowJson(file.extra), "must be a JSON object");
     for (const auto& [key, value] : file.extra.items()) {
       if (key == "patches")
-        ThrowInvalid("PatchFile.extra.patches", Show(value), "is reserved for the patches");
+        ThrowInvalid("PatchFile.extra.patches", internal::ShowJson(value),
+                     "is reserved for the patches");
       root[key] = value;
     }
   }
@@ -108,7 +101,7 @@ std::string FormatPatches(const PatchFile& file) {
     try {
       patches.push_back(PatchRecordToJson(file.patches[i]));
     } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(Index("patches", i) + ": " + e.what());
+      throw std::invalid_argument(internal::JsonIndex("patches", i) + ": " + e.what());
     }
   }
   root["patches"] = std::move(patches);

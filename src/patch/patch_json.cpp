@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "common/json_fields.h"
 #include "foothold/common/error.h"
 
 namespace foothold {
@@ -16,40 +17,27 @@ using nlohmann::json;
 
 constexpr std::array<const char*, 6> kPatchFields = {"surface", "boundary", "k", "d", "r", "t"};
 
-std::string Join(std::string_view path, std::string_view key) {
-  if (path.empty()) return std::string(key);
-  return std::string(path) + "." + std::string(key);
-}
-
-std::string Index(std::string_view path, std::size_t i) {
-  return std::string(path) + "[" + std::to_string(i) + "]";
-}
-
-// The JSON text of a value for an error message, shortened if long.
-std::string Show(const json& value) {
-  std::string text = value.dump();
-  if (text.size() > 60) text = text.substr(0, 57) + "...";
-  return text;
-}
-
 const json& Require(const json& object, const char* key, std::string_view path) {
   const auto it = object.find(key);
-  if (it == object.end()) ThrowInvalid(Join(path, key), "(missing)", "is a required patch field");
+  if (it == object.end())
+    ThrowInvalid(internal::JsonField(path, key), "(missing)", "is a required patch field");
   return *it;
 }
 
 std::string RequireString(const json& object, const char* key, std::string_view path) {
   const json& value = Require(object, key, path);
-  if (!value.is_string()) ThrowInvalid(Join(path, key), Show(value), "must be a string");
+  if (!value.is_string())
+    ThrowInvalid(internal::JsonField(path, key), internal::ShowJson(value), "must be a string");
   return value.get<std::string>();
 }
 
 // An array of finite numbers. `expected` = 0 accepts any size (checked by the caller).
 std::vector<double> RequireNumbers(const json& object, const char* key, std::string_view path,
                                    std::size_t expected, std::string_view what) {
-  const std::string field = Join(path, key);
+  const std::string field = internal::JsonField(path, key);
   const json& value = Require(object, key, path);
-  if (!value.is_array()) ThrowInvalid(field, Show(value), "must be an array of numbers");
+  if (!value.is_array())
+    ThrowInvalid(field, internal::ShowJson(value), "must be an array of numbers");
   if (expected != 0 && value.size() != expected) {
     ThrowInvalid(field + ".size", value.size(),
                  "must have " + std::to_string(expected) + " values (" + std::string(what) + ")");
@@ -58,9 +46,11 @@ std::vector<double> RequireNumbers(const json& object, const char* key, std::str
   out.reserve(value.size());
   for (std::size_t i = 0; i < value.size(); ++i) {
     const json& element = value[i];
-    if (!element.is_number()) ThrowInvalid(Index(field, i), Show(element), "must be a number");
+    if (!element.is_number())
+      ThrowInvalid(internal::JsonIndex(field, i), internal::ShowJson(element), "must be a number");
     const double x = element.get<double>();
-    RequireValue(std::isfinite(x), Index(field, i), Show(element), "must be a finite number");
+    RequireValue(std::isfinite(x), internal::JsonIndex(field, i), internal::ShowJson(element),
+                 "must be a finite number");
     out.push_back(x);
   }
   return out;
@@ -95,13 +85,13 @@ json PatchToJson(const Patch& patch) {
 
 Patch PatchFromJson(const json& j, std::string_view path) {
   if (!j.is_object()) {
-    ThrowInvalid(path.empty() ? std::string("patch") : std::string(path), Show(j),
+    ThrowInvalid(path.empty() ? std::string("patch") : std::string(path), internal::ShowJson(j),
                  "must be a JSON object (a patch)");
   }
-  const std::string surface_field = Join(path, "surface");
+  const std::string surface_field = internal::JsonField(path, "surface");
   const SurfaceType surface =
       SurfaceTypeFromString(RequireString(j, "surface", path), surface_field);
-  const std::string boundary_field = Join(path, "boundary");
+  const std::string boundary_field = internal::JsonField(path, "boundary");
   const BoundaryType boundary_type =
       BoundaryTypeFromString(RequireString(j, "boundary", path), boundary_field);
 
@@ -109,7 +99,7 @@ Patch PatchFromJson(const json& j, std::string_view path) {
   const std::size_t k_count = IsParaboloid(surface) ? 2 : 1;
   if (k.size() != k_count) {
     ThrowInvalid(
-        Join(path, "k") + ".size", k.size(),
+        internal::JsonField(path, "k") + ".size", k.size(),
         "a " + std::string(ToString(surface)) +
             (k_count == 2 ? " takes 2 curvatures [kx, ky] (1/m)" : " takes 1 curvature [k] (1/m)"));
   }
@@ -117,7 +107,8 @@ Patch PatchFromJson(const json& j, std::string_view path) {
   const std::vector<double> r = RequireNumbers(j, "r", path, 3, "rotation vector, rad");
   const std::vector<double> t = RequireNumbers(j, "t", path, 3, "translation, m");
 
-  const Boundary boundary = Boundary::FromParameters(boundary_type, d, Join(path, "d"));
+  const Boundary boundary =
+      Boundary::FromParameters(boundary_type, d, internal::JsonField(path, "d"));
   const Pose X_WL(Eigen::Vector3d(r[0], r[1], r[2]), Eigen::Vector3d(t[0], t[1], t[2]));
   try {
     return Patch::FromCurvatureList(surface, k, boundary, X_WL);
