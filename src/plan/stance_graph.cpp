@@ -97,11 +97,13 @@ StanceGraph::StanceGraph(const FootholdSource& source, const RobotModel& robot,
 int StanceGraph::Intern(const StepFoothold& f) {
   const Eigen::Vector3d& t = f.X_WS.t();
   const double yaw = ground().Yaw(f.X_WS.R().col(0));
-  // Footholds within 0.1 mm and 0.01 degree are one.
-  const auto q = [](double v, double s) { return static_cast<std::int64_t>(std::llround(v / s)); };
-  const std::int64_t key =
-      ((q(t.x(), 1e-4) * 1000003 + q(t.y(), 1e-4)) * 1000033 + q(t.z(), 1e-4)) * 1000037 +
-      q(yaw, 1.745e-4);
+  // Footholds within 0.1 mm and 0.01 degree are one (coordinates clamped to +-1e14 steps, far
+  // beyond any cloud, so that the rounding never overflows).
+  const auto q = [](double v, double step) {
+    return static_cast<std::int64_t>(std::clamp(std::round(v / step), -1e14, 1e14));
+  };
+  const std::array<std::int64_t, 4> key{q(t.x(), 1e-4), q(t.y(), 1e-4), q(t.z(), 1e-4),
+                                        q(yaw, 1.745e-4)};
   const auto it = ids_.find(key);
   if (it != ids_.end()) return it->second;
   const int id = static_cast<int>(footholds_.size());

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <unordered_map>
 #include <vector>
@@ -81,7 +82,7 @@ class StanceGraph {
   std::vector<double> height_;  // each foothold's height (m)
   std::vector<Eigen::Vector2d> g_;
   std::vector<std::vector<Eigen::Vector2d>> outline_;
-  std::unordered_map<std::int64_t, int> ids_;
+  std::map<std::array<std::int64_t, 4>, int> ids_;  // a foothold's rounded pose -> its id
   std::unordered_map<std::int64_t, std::optional<int>> queries_;
   std::unordered_map<std::int64_t, bool> swings_;
   Eigen::Vector2d goal_G_;
