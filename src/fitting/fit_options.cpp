@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "common/enum_text.h"
 #include "foothold/common/error.h"
 
 namespace foothold {
@@ -34,12 +35,8 @@ std::string_view ToString(SurfaceChoice choice) {
 }
 
 SurfaceChoice SurfaceChoiceFromString(std::string_view name, std::string_view field) {
-  for (SurfaceChoice c : {SurfaceChoice::kAuto, SurfaceChoice::kPlane, SurfaceChoice::kParaboloid,
-                          SurfaceChoice::kSphere, SurfaceChoice::kCylinder}) {
-    if (ToString(c) == name) return c;
-  }
-  ThrowInvalid(field, "\"" + std::string(name) + "\"",
-               "must be one of auto, plane, paraboloid, sphere, cylinder");
+  return internal::EnumFromText<SurfaceChoice>(
+      name, static_cast<std::size_t>(SurfaceChoice::kCylinder) + 1, field);
 }
 
 void FitOptions::Validate() const {

@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "common/enum_text.h"
 #include "foothold/common/error.h"
 
 namespace foothold {
@@ -19,10 +20,8 @@ std::string_view ToString(RobustLoss loss) {
 }
 
 RobustLoss RobustLossFromString(std::string_view name, std::string_view field) {
-  for (RobustLoss loss : {RobustLoss::kNone, RobustLoss::kHuber, RobustLoss::kCauchy}) {
-    if (ToString(loss) == name) return loss;
-  }
-  ThrowInvalid(field, "\"" + std::string(name) + "\"", "must be one of none, huber, cauchy");
+  return internal::EnumFromText<RobustLoss>(name, static_cast<std::size_t>(RobustLoss::kCauchy) + 1,
+                                            field);
 }
 
 }  // namespace foothold

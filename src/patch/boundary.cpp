@@ -5,6 +5,7 @@
 #include <limits>
 #include <string>
 
+#include "common/enum_text.h"
 #include "foothold/common/error.h"
 
 namespace foothold {
@@ -36,12 +37,8 @@ std::string_view ToString(BoundaryType type) {
 }
 
 BoundaryType BoundaryTypeFromString(std::string_view name, std::string_view field) {
-  for (BoundaryType t : {BoundaryType::kCircle, BoundaryType::kEllipse, BoundaryType::kRectangle,
-                         BoundaryType::kQuad}) {
-    if (ToString(t) == name) return t;
-  }
-  ThrowInvalid(field, std::string("\"") + std::string(name) + "\"",
-               "must be one of circle, ellipse, rectangle, quad");
+  return internal::EnumFromText<BoundaryType>(
+      name, static_cast<std::size_t>(BoundaryType::kQuad) + 1, field);
 }
 
 Boundary::Boundary(BoundaryType type) : type_(type) {}

@@ -5,6 +5,7 @@
 #include <limits>
 #include <string>
 
+#include "common/enum_text.h"
 #include "foothold/common/error.h"
 #include "patch/curvature_rule.h"
 
@@ -48,12 +49,8 @@ std::string_view ToString(SurfaceType type) {
 }
 
 SurfaceType SurfaceTypeFromString(std::string_view name, std::string_view field) {
-  for (SurfaceType t : kAllSurfaceTypes) {
-    if (ToString(t) == name) return t;
-  }
-  ThrowInvalid(field, "\"" + std::string(name) + "\"",
-               "must be one of plane, elliptic_paraboloid, hyperbolic_paraboloid, "
-               "cylindric_paraboloid, circular_paraboloid, sphere, cylinder");
+  return internal::EnumFromText<SurfaceType>(
+      name, static_cast<std::size_t>(SurfaceType::kCylinder) + 1, field);
 }
 
 bool IsParaboloid(SurfaceType type) {

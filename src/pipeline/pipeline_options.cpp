@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "common/enum_text.h"
 #include "foothold/common/error.h"
 
 namespace foothold {
@@ -22,11 +23,8 @@ std::string_view ToString(SeedMethod method) {
 }
 
 SeedMethod SeedMethodFromString(std::string_view name, std::string_view field) {
-  if (name == "ground") return SeedMethod::kGround;
-  if (name == "dense") return SeedMethod::kDense;
-  if (name == "spread") return SeedMethod::kSpread;
-  if (name == "salient") return SeedMethod::kSalient;
-  ThrowInvalid(field, name, "must be \"ground\", \"dense\", \"spread\" or \"salient\"");
+  return internal::EnumFromText<SeedMethod>(
+      name, static_cast<std::size_t>(SeedMethod::kSalient) + 1, field);
 }
 
 FitOptions DefaultPipelineFitOptions() {

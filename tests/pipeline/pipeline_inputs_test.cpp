@@ -9,6 +9,10 @@
 #include <gtest/gtest.h>
 
 #include "foothold/contact/foot_factory.h"
+#include "foothold/fitting/fit_options.h"
+#include "foothold/fitting/robust_loss.h"
+#include "foothold/patch/boundary.h"
+#include "foothold/patch/patch.h"
 #include "foothold/pipeline/pipeline.h"
 #include "pipeline/scene_cloud.h"
 
@@ -98,6 +102,35 @@ TEST(PipelineInputs, SeedMethodNames) {
                               SeedOutcome::kTooSteep, SeedOutcome::kNoContact}) {
     EXPECT_NE(ToString(o), "unknown");
   }
+}
+
+// Every enum name reader reads what ToString writes, and rejects anything else with one message
+// form: `<field> = "<text>": must be one of <names>` (common/enum_text.h).
+template <typename E, typename Read>
+void ExpectReaderOfNames(Read read, E last, const std::string& names) {
+  for (std::size_t i = 0; i <= static_cast<std::size_t>(last); ++i) {
+    const E e = static_cast<E>(i);
+    EXPECT_EQ(read(ToString(e), "f"), e) << ToString(e);
+  }
+  try {
+    read("bogus", "f");
+    ADD_FAILURE() << "no throw for bogus";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "f = \"bogus\": must be one of " + names);
+  }
+}
+
+TEST(EnumNames, EveryReaderReadsToStringAndNamesTheChoices) {
+  ExpectReaderOfNames(&SeedMethodFromString, SeedMethod::kSalient,
+                      "ground, dense, spread, salient");
+  ExpectReaderOfNames(&SurfaceTypeFromString, SurfaceType::kCylinder,
+                      "plane, elliptic_paraboloid, hyperbolic_paraboloid, cylindric_paraboloid, "
+                      "circular_paraboloid, sphere, cylinder");
+  ExpectReaderOfNames(&BoundaryTypeFromString, BoundaryType::kQuad,
+                      "circle, ellipse, rectangle, quad");
+  ExpectReaderOfNames(&RobustLossFromString, RobustLoss::kCauchy, "none, huber, cauchy");
+  ExpectReaderOfNames(&SurfaceChoiceFromString, SurfaceChoice::kCylinder,
+                      "auto, plane, paraboloid, sphere, cylinder");
 }
 
 }  // namespace
