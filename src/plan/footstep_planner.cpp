@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <queue>
 #include <string>
 #include <unordered_map>
@@ -25,12 +24,6 @@ struct OpenEntry {
   Stance stance;
   bool operator>(const OpenEntry& o) const { return f != o.f ? f > o.f : order > o.order; }
 };
-
-std::string Format(double v, int digits) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, v);
-  return buffer;
-}
 
 }  // namespace
 
@@ -163,7 +156,7 @@ PlanResult PlanFootsteps(const FootholdSource& source, const RobotModel& robot,
                     std::to_string(result.stats.expansions) +
                     (limit ? " expansions" : " expansions)") +
                     " without reaching the goal; the closest stance is " +
-                    Format(result.closest_distance_m, 2) + " m from it";
+                    internal::FormatMetres(result.closest_distance_m) + " m from it";
   }
   return finish();
 }

@@ -1,34 +1,28 @@
 #include "foothold/plan/plan_json.h"
 
-#include <cmath>
 
+#include "common/json_fields.h"
 #include "foothold/common/error.h"
 #include "foothold/patch/patch_json.h"
 
 namespace foothold {
-namespace {
-
-nlohmann::json Vector(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-
-nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
-
-}  // namespace
+namespace {}  // namespace
 
 nlohmann::json PlanToJson(const PlanResult& result, const FootholdSource& source,
                           const PlanRequest& request) {
   nlohmann::json steps = nlohmann::json::array();
   for (std::size_t i = 0; i < result.steps.size(); ++i) {
     const Footstep& s = result.steps[i];
-    nlohmann::json points = nlohmann::json::array();
-    for (const Eigen::Vector3d& p : s.foothold.points_W) points.push_back(Vector(p));
     steps.push_back(
         {{"index", i},
          {"side", ToString(s.side)},
          {"start", i < 2},
-         {"pose", {{"r", Vector(s.foothold.X_WS.r())}, {"t", Vector(s.foothold.X_WS.t())}}},
+         {"pose",
+          {{"r", internal::JsonArray(s.foothold.X_WS.r())},
+           {"t", internal::JsonArray(s.foothold.X_WS.t())}}},
          {"type", ToString(s.foothold.type)},
-         {"points_world", points},
-         {"positive_residual", Number(s.foothold.positive_residual_m)},
+         {"points_world", internal::JsonArray(s.foothold.points_W)},
+         {"positive_residual", internal::NumberOrNull(s.foothold.positive_residual_m)},
          {"risky", s.foothold.risky},
          {"score", s.foothold.score},
          {"cost", s.cost},
@@ -39,14 +33,14 @@ nlohmann::json PlanToJson(const PlanResult& result, const FootholdSource& source
   return {{"status", ToString(result.status)},
           {"reason", result.reason},
           {"foot", source.foot().Description()},
-          {"up", Vector(source.ground().up_W())},
-          {"start", {{"p", Vector(request.start_W)}, {"yaw", request.start_yaw_rad}}},
+          {"up", internal::JsonArray(source.ground().up_W())},
+          {"start", {{"p", internal::JsonArray(request.start_W)}, {"yaw", request.start_yaw_rad}}},
           {"goal",
-           {{"p", Vector(request.goal_W)},
+           {{"p", internal::JsonArray(request.goal_W)},
             {"yaw", request.goal_yaw_rad.has_value() ? nlohmann::json(*request.goal_yaw_rad)
                                                      : nlohmann::json()}}},
           {"cost", result.cost},
-          {"closest", Vector(result.closest_W)},
+          {"closest", internal::JsonArray(result.closest_W)},
           {"closest_distance", result.closest_distance_m},
           {"stats",
            {{"expansions", result.stats.expansions},

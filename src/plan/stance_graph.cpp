@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -48,6 +49,12 @@ std::vector<Eigen::Vector2d> StartOffsets(double spacing) {
 }  // limits are tested with this slack against rounding
 
 }  // namespace
+
+std::string FormatMetres(double length_m) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.2f", length_m);
+  return buffer;
+}
 
 double SignedAngle(double a) {
   a = std::remainder(a, 2.0 * M_PI);
@@ -158,8 +165,7 @@ std::optional<std::array<int, 2>> StanceGraph::StartFootholds(std::string* reaso
     }
     if (!id.has_value()) {
       *reason = std::string("no stable foothold for the ") + (side == 0 ? "left" : "right") +
-                " foot within " + std::to_string(kStartSearch_m).substr(0, 4) +
-                " m of its place at the start";
+                " foot within " + FormatMetres(kStartSearch_m) + " m of its place at the start";
       return std::nullopt;
     }
     ids[static_cast<std::size_t>(side)] = *id;
@@ -195,14 +201,14 @@ bool StanceGraph::GoalReachable(const std::array<int, 2>& start, std::string* re
     }
   }
   if (!near_goal) {
-    *reason = "no stable foothold within " + std::to_string(radius).substr(0, 4) +
+    *reason = "no stable foothold within " + FormatMetres(radius) +
               " m of the goal: no stance can reach it";
     return false;
   }
   const std::optional<std::vector<Eigen::Vector3d>> all = source_.AllFootholds();
   if (all.has_value() && !ChainReachesGoal(*all, start)) {
     *reason = "the goal is cut off: no chain of stable footholds, each within the robot's reach (" +
-              std::to_string(reach_m_).substr(0, 4) +
+              FormatMetres(reach_m_) +
               " m) and step heights of the one before, joins the start to it";
     return false;
   }

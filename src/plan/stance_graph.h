@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -89,6 +90,9 @@ class StanceGraph {
   double reach_m_ = 0.0;
   double swing_half_width_m_ = 0.0;
 };
+
+/// A length in messages: two decimals ("0.33").
+std::string FormatMetres(double length_m);
 
 /// The angle a - b wrapped into (-pi, pi].
 double SignedAngle(double a);
