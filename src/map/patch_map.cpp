@@ -37,25 +37,22 @@ double HeadingAngle(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return std::min(angle, M_PI - angle);
 }
 
-}  // namespace
-
-PatchMap::PatchMap(const Eigen::Vector3d& up_W, double cell_size_m) : cell_size_m_(cell_size_m) {
+// up_W, once it is known to be finite and nonzero (the map's own message names its field "up").
+const Eigen::Vector3d& CheckedUp(const Eigen::Vector3d& up_W) {
   RequireValue(up_W.allFinite() && up_W.norm() > 0.0, "up", VectorToJson(up_W).dump(),
                "must be a finite nonzero vector");
-  RequireValue(std::isfinite(cell_size_m) && cell_size_m > 0.0, "cell_size", cell_size_m,
-               "must be a finite length > 0 (m)");
-  up_W_ = up_W.normalized();
-  // e1: the world axis least aligned with up, made orthogonal to it.
-  Eigen::Index axis;
-  up_W_.cwiseAbs().minCoeff(&axis);
-  const Eigen::Vector3d a = Eigen::Vector3d::Unit(axis);
-  e1_W_ = (a - a.dot(up_W_) * up_W_).normalized();
-  e2_W_ = up_W_.cross(e1_W_);
+  return up_W;
 }
 
-Eigen::Vector2d PatchMap::Ground(const Eigen::Vector3d& p_W) const {
-  return Eigen::Vector2d(p_W.dot(e1_W_), p_W.dot(e2_W_));
+}  // namespace
+
+PatchMap::PatchMap(const Eigen::Vector3d& up_W, double cell_size_m)
+    : ground_(CheckedUp(up_W)), cell_size_m_(cell_size_m) {
+  RequireValue(std::isfinite(cell_size_m) && cell_size_m > 0.0, "cell_size", cell_size_m,
+               "must be a finite length > 0 (m)");
 }
+
+Eigen::Vector2d PatchMap::Ground(const Eigen::Vector3d& p_W) const { return ground_.Ground(p_W); }
 
 std::int64_t PatchMap::CellKey(const Eigen::Vector3d& p_W) const {
   const Eigen::Vector2d g = Ground(p_W) / cell_size_m_;
@@ -174,7 +171,7 @@ nlohmann::json PatchMap::ToJson() const {
       throw std::invalid_argument("patches[" + std::to_string(i) + "]." + e.what());
     }
   }
-  return {{"up", VectorToJson(up_W_)}, {"cell_size", cell_size_m_}, {"patches", patches}};
+  return {{"up", VectorToJson(ground_.up_W())}, {"cell_size", cell_size_m_}, {"patches", patches}};
 }
 
 PatchMap PatchMap::FromJson(const nlohmann::json& json) {

@@ -12,7 +12,7 @@
 
 #include <Eigen/Core>
 
-#include "foothold/plan/ground_frame.h"
+#include "foothold/map/ground_frame.h"
 
 namespace foothold::internal {
 

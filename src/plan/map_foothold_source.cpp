@@ -39,7 +39,7 @@ class MapFootholdSource final : public FootholdSource {
         foot_(foot),
         options_(options),
         snap_m_(options.snap_radius_m.value_or(map.cell_size_m())),
-        ground_(map.up_W()),
+        ground_(map.ground()),
         terrain_(ground_, TerrainSamples(map, options.terrain_cell_m), options.terrain_cell_m) {
     for (const MapPatch& entry : map.patches()) facts_.push_back(FactsOf(entry));
   }

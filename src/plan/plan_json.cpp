@@ -1,6 +1,5 @@
 #include "foothold/plan/plan_json.h"
 
-
 #include "common/json_fields.h"
 #include "foothold/common/error.h"
 #include "foothold/patch/patch_json.h"

@@ -8,7 +8,7 @@
 
 #include "foothold/contact/foot.h"
 #include "foothold/geometry/pose.h"
-#include "foothold/plan/ground_frame.h"
+#include "foothold/map/ground_frame.h"
 
 namespace foothold::internal {
 

@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "foothold/map/ground_frame.h"
 #include "foothold/map/map_patch.h"
 
 namespace foothold {
@@ -26,7 +27,9 @@ class PatchMap {
   ///     0 < cell_size_m < inf.
   PatchMap(const Eigen::Vector3d& up_W, double cell_size_m);
 
-  const Eigen::Vector3d& up_W() const { return up_W_; }
+  const Eigen::Vector3d& up_W() const { return ground_.up_W(); }
+  /// The ground frame of up (ground_frame.h): the plane and basis of the cells.
+  const GroundFrame& ground() const { return ground_; }
   double cell_size_m() const { return cell_size_m_; }
   /// The footholds, in the order their cells were first filled.
   const std::vector<MapPatch>& patches() const { return patches_; }
@@ -70,9 +73,7 @@ class PatchMap {
   std::vector<std::size_t> Candidates(const Eigen::Vector2d& lo_G,
                                       const Eigen::Vector2d& hi_G) const;
 
-  Eigen::Vector3d up_W_;
-  Eigen::Vector3d e1_W_;
-  Eigen::Vector3d e2_W_;
+  GroundFrame ground_;
   double cell_size_m_;
   std::vector<MapPatch> patches_;
   std::unordered_map<std::int64_t, std::size_t> cells_;

@@ -16,7 +16,7 @@
 #include "foothold/map/patch_map.h"
 #include "foothold/patch/patch.h"
 #include "foothold/pipeline/foothold_finder.h"
-#include "foothold/plan/ground_frame.h"
+#include "foothold/map/ground_frame.h"
 
 namespace foothold {
 

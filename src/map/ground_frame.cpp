@@ -1,4 +1,4 @@
-#include "foothold/plan/ground_frame.h"
+#include "foothold/map/ground_frame.h"
 
 #include <cmath>
 

@@ -1,8 +1,8 @@
 // The ground frame G of an up direction: the plane through the world origin orthogonal to up,
-// with ground coordinates g = (p_W . e1, p_W . e2) and heights h = p_W . up for the fixed
-// right-handed basis (e1, e2, up) that PatchMap uses (patch_map.h: e1 the world axis least
-// aligned with up, made orthogonal to it). For a z-up world, g = (x, y), h = z and a yaw is
-// measured from +x toward +y.
+// with ground coordinates g = (p_W . e1, p_W . e2) and heights h = p_W . up for a fixed
+// right-handed basis (e1, e2, up): e1 the world axis least aligned with up, made orthogonal to
+// it. The patch map's cells (patch_map.h) and the footstep planner both work in it. For a z-up
+// world, g = (x, y), h = z and a yaw is measured from +x toward +y.
 #pragma once
 
 #include <Eigen/Core>
