@@ -13,10 +13,10 @@
 #include "foothold/contact/contact_set.h"
 #include "foothold/contact/foot.h"
 #include "foothold/geometry/pose.h"
+#include "foothold/map/ground_frame.h"
 #include "foothold/map/patch_map.h"
 #include "foothold/patch/patch.h"
 #include "foothold/pipeline/foothold_finder.h"
-#include "foothold/map/ground_frame.h"
 
 namespace foothold {
 
