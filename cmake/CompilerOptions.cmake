@@ -26,6 +26,13 @@ elseif(FOOTHOLD_SANITIZE_MODE STREQUAL "address" OR FOOTHOLD_SANITIZE)
 else()
   set(FOOTHOLD_SANITIZE_MODE off)
 endif()
+# Sanitized builds compile at -O1 -g1 whatever the build type: -O1 is the level the sanitizers'
+# documentation recommends, line tables (-g1) are all their reports need, and together they halve
+# the compile time of -O2 -g (ball_contact.cpp under ASan: 96 s -> 44 s). Added after the build
+# type's flags, so these win (GCC and clang take the last -O and -g level).
+if(NOT FOOTHOLD_SANITIZE_MODE STREQUAL "off")
+  add_compile_options(-O1 -g1)
+endif()
 
 # FOOTHOLD_FUZZ: the libFuzzer targets of fuzz/ (clang only; scripts/fuzz.sh builds them in
 # build-fuzz). Everything is compiled with the fuzzer's coverage instrumentation and ASan + UBSan;
@@ -40,6 +47,6 @@ if(FOOTHOLD_FUZZ)
     message(FATAL_ERROR "FOOTHOLD_FUZZ brings its own sanitizers: leave FOOTHOLD_SANITIZE OFF")
   endif()
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer -g)
+                      -fno-omit-frame-pointer -O1 -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()

@@ -1,9 +1,12 @@
 // foothold evaluate MAP.json --truth TRUTH.json [--json OUT.json] [--max-slope DEG]
 // The stable footholds of a map of the simulated scene judged against its truth
 // (scene/truth_evaluation.h): whether each is truly safe, the precision, and the coverage of the
-// seen up-facing ground; a short table on stdout, all of it as JSON with --json.
+// seen up-facing ground; a short table on stdout, all of it as JSON with --json. A walk's truth
+// (foothold scene --walk) judges a map of the walk (foothold map): the coverage is that of the
+// ground any frame saw (scene/walk.h), with each frame's own coverage.
 
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -17,6 +20,7 @@
 #include "foothold/pipeline/map_file.h"
 #include "foothold/scene/scene_json.h"
 #include "foothold/scene/truth_evaluation.h"
+#include "foothold/scene/walk.h"
 
 namespace foothold::cli {
 namespace {
@@ -54,16 +58,38 @@ std::vector<SoleClaim> Claims(const MapFile& file, const std::string& path) {
   return claims;
 }
 
+// Whether the truth file is a walk's (it has "frames"); a file that does not parse is left to
+// the readers, whose messages name it.
+bool IsWalkTruth(const std::string& path) {
+  std::ifstream in(path);
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  return j.is_object() && j.contains("frames");
+}
+
 void RunEvaluate(const EvaluateArgs& args) {
   const MapFile file = ReadMapFile(args.map);
   const std::vector<SoleClaim> claims = Claims(file, args.map);
-  const ScanTruth truth = ReadScanTruth(args.truth);
   TruthEvaluationOptions options;
   options.max_slope_deg = args.max_slope;
   options.coverage_distance_m = args.coverage_distance;
-  const SimulatedScan scan = SimulateScan(truth.terrain, truth.camera, truth.seed);
-  const TruthEvaluation e = EvaluateFootholds(truth.terrain, truth.camera, scan, claims, options);
-
+  TruthEvaluation e;
+  nlohmann::json frame_coverage = nullptr;
+  if (IsWalkTruth(args.truth)) {
+    const WalkTruth truth = ReadWalkTruth(args.truth);
+    const WalkEvaluation w = EvaluateWalk(truth, SimulateWalk(truth), claims, options);
+    e.footholds = w.footholds;
+    e.stable = w.stable;
+    e.stable_safe = w.stable_safe;
+    e.precision = w.precision;
+    e.seen_ground_m2 = w.seen_ground_m2;
+    e.covered_ground_m2 = w.covered_ground_m2;
+    e.coverage = w.coverage;
+    frame_coverage = w.frame_coverage;
+  } else {
+    const ScanTruth truth = ReadScanTruth(args.truth);
+    const SimulatedScan scan = SimulateScan(truth.terrain, truth.camera, truth.seed);
+    e = EvaluateFootholds(truth.terrain, truth.camera, scan, claims, options);
+  }
   nlohmann::json out = {{"map", args.map},
                         {"truth", args.truth},
                         {"footholds", claims.size()},
@@ -81,6 +107,7 @@ void RunEvaluate(const EvaluateArgs& args) {
                           {"max_slope_deg", options.max_slope_deg},
                           {"coverage_distance", options.coverage_distance_m}}},
                         {"patches", nlohmann::json::array()}};
+  if (!frame_coverage.is_null()) out["frame_coverage"] = frame_coverage;
   std::size_t verdicts[4] = {0, 0, 0, 0};
   for (std::size_t i = 0; i < e.footholds.size(); ++i) {
     const FootholdTruth& t = e.footholds[i];
@@ -106,6 +133,14 @@ void RunEvaluate(const EvaluateArgs& args) {
       e.seen_ground_pixels == 0
           ? 0.0
           : static_cast<double>(e.covered_ground_pixels) / e.seen_ground_pixels);
+  if (!frame_coverage.is_null()) {
+    std::printf("  (a walk: the ground any of its %zu frames saw; each frame's own ground:",
+                frame_coverage.size());
+    for (const nlohmann::json& c : frame_coverage) {
+      std::printf(" %.2f", c.is_number() ? c.get<double>() : 0.0);
+    }
+    std::printf(")\n");
+  }
 }
 
 }  // namespace

@@ -48,7 +48,8 @@ void RegisterContact(CLI::App& app);
 
 /// `foothold scene --out CLOUD [--truth TRUTH.json] [--seed S] [--width W --height H] [--exact]`:
 /// the built-in rough terrain seen by a simulated Kinect-like depth camera, as an organized cloud
-/// in the world frame (z up, m), and its ground truth as JSON (cmd_scene.cpp).
+/// in the world frame (z up, m), and its ground truth as JSON; with `--walk N`, N frames of a
+/// camera carried through it, in the sensor frame, with their trajectory (cmd_scene.cpp).
 void RegisterScene(CLI::App& app);
 
 /// `foothold run CLOUD... --foot SPEC [--seeds N | --seed X,Y,Z ...] [--radius R] [--up auto|X,Y,Z]
@@ -66,5 +67,10 @@ void RegisterEvaluate(CLI::App& app);
 /// [--robot ROBOT.yaml] [--foot SPEC] [--out PLAN.json]`: footsteps from the start to the goal
 /// over a map file or a cloud fitted on demand (plan/footstep_planner.h; cmd_plan.cpp).
 void RegisterPlan(CLI::App& app);
+
+/// `foothold map CLOUD... --foot SPEC [--poses TRAJ.txt] [--match M] [--up X,Y,Z] [--region R]
+/// [--out MAP.json] [--view FILE] [--png FILE]`: one world patch map from a sequence of posed
+/// clouds (mapping/mapper.h; cmd_map.cpp).
+void RegisterMap(CLI::App& app);
 
 }  // namespace foothold::cli

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   foothold::cli::RegisterRun(app);
   foothold::cli::RegisterEvaluate(app);
   foothold::cli::RegisterPlan(app);
+  foothold::cli::RegisterMap(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

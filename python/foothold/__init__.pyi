@@ -793,3 +793,58 @@ def plan_footsteps(terrain: Union[PatchMap, _Cloud], foot: Foot, start: _Vec3,
                    goal: Sequence[float], robot: Optional[RobotModel] = None,
                    options: PlannerOptions = ..., pipeline_options: PipelineOptions = ...,
                    start_z: Optional[float] = None, goal_z: float = 0.0) -> dict[str, Any]: ...
+
+class StampedPose:
+    time_s: float
+    X_WS: Pose
+
+def read_tum_trajectory(path: _Path) -> list[StampedPose]: ...
+def read_pose_matrix(path: _Path) -> Pose: ...
+def pose_matrix_path_for(frame: _Path) -> os.PathLike[str]: ...
+def transform_cloud(cloud: PointCloud, X_BA: Pose) -> PointCloud: ...
+
+class MapperOptions:
+    def __init__(self, **kwargs: Any) -> None: ...
+    pipeline: PipelineOptions
+    region_radius_m: float
+    same_surface_angle_deg: float
+    surface_sigmas: float
+    pose_error_m: float
+    pose_error_deg: float
+    merge_distance_m: float
+    min_seen_points: int
+    max_obstacle_points: int
+    min_consistent_share: float
+    max_judge_points: int
+    def validate(self) -> None: ...
+
+class MapUpdate:
+    frame: int
+    seeds: int
+    footholds: int
+    added: int
+    merged: int
+    replaced: int
+    outranked: int
+    changed: int
+    evicted: int
+    map_size: int
+    surface_offset_m: float
+    offset_samples: int
+    pose_suspect: bool
+    warning: str
+    pipeline_timings: PipelineTimings
+    transform_s: float
+    fusion_s: float
+    def to_json(self) -> dict[str, Any]: ...
+
+class Mapper:
+    def __init__(self, foot: Foot, options: MapperOptions = ...) -> None: ...
+    def add(self, cloud_S: _Cloud, X_WS: Pose) -> MapUpdate: ...
+    map: PatchMap
+    frames: int
+    up: UpEstimate
+    cell_size_m: float
+    radius_m: float
+    sensor_W: _F64
+    def to_json(self) -> dict[str, Any]: ...

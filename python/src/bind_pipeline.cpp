@@ -26,24 +26,6 @@
 namespace foothold::python {
 namespace {
 
-// An options struct `T` built from keyword arguments: each keyword is set as the attribute of
-// that name (converted as its setter converts it), then `validate` checks the whole.
-template <typename T, typename Validate>
-T FromKeywords(const py::kwargs& kwargs, const char* type_name, Validate validate) {
-  py::object object = py::cast(T{});
-  const py::object property = py::module_::import("builtins").attr("property");
-  for (const auto& [key, value] : kwargs) {
-    const std::string name = py::str(key);
-    const py::object member = py::getattr(py::type::of(object), key, py::none());
-    RequireValue(py::isinstance(member, property), std::string(type_name) + "." + name,
-                 std::string(py::repr(value)), std::string("is not a field of ") + type_name);
-    object.attr(key) = value;
-  }
-  T options = object.cast<T>();
-  validate(options);
-  return options;
-}
-
 void BindOptions(py::module_& m) {
   py::enum_<SeedMethod>(m, "SeedMethod", "How the pipeline picks its seeds when none are given.")
       .value("ground", SeedMethod::kGround,

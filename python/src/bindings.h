@@ -15,5 +15,6 @@ void BindMap(pybind11::module_& m);       // bind_map.cpp: PatchMap
 void BindPipeline(pybind11::module_& m);  // bind_pipeline.cpp: options, config, seed fits, runs
 void BindView(pybind11::module_& m);      // bind_view.cpp: PNG and HTML pictures
 void BindPlan(pybind11::module_& m);      // bind_plan.cpp: robot model, footstep plans
+void BindMapping(pybind11::module_& m);   // bind_mapping.cpp: the multi-frame mapper, poses
 
 }  // namespace foothold::python

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -17,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "foothold/cloud/point_cloud.h"
+#include "foothold/common/error.h"
 
 namespace foothold::python {
 
@@ -70,5 +72,23 @@ py::object ToPython(const nlohmann::json& json);
 /// The JSON value of a Python object that json.dumps accepts (dict, list, str, numbers, bools,
 /// None). @throws std::invalid_argument naming `name` for anything else.
 nlohmann::json ToJson(const py::handle& object, std::string_view name);
+
+/// An options struct `T` built from keyword arguments: each keyword is set as the attribute of
+/// that name (converted as its setter converts it), then `validate` checks the whole.
+template <typename T, typename Validate>
+T FromKeywords(const py::kwargs& kwargs, const char* type_name, Validate validate) {
+  py::object object = py::cast(T{});
+  const py::object property = py::module_::import("builtins").attr("property");
+  for (const auto& [key, value] : kwargs) {
+    const std::string name = py::str(key);
+    const py::object member = py::getattr(py::type::of(object), key, py::none());
+    RequireValue(py::isinstance(member, property), std::string(type_name) + "." + name,
+                 std::string(py::repr(value)), std::string("is not a field of ") + type_name);
+    object.attr(key) = value;
+  }
+  T options = object.cast<T>();
+  validate(options);
+  return options;
+}
 
 }  // namespace foothold::python

@@ -28,4 +28,5 @@ PYBIND11_MODULE(_foothold, m) {
   foothold::python::BindPipeline(m);
   foothold::python::BindView(m);
   foothold::python::BindPlan(m);
+  foothold::python::BindMapping(m);
 }

@@ -188,7 +188,7 @@ PointCloud DepthImageToCloud(const DepthImage& image, const PinholeIntrinsics& i
     for (std::uint32_t u = 0; u < image.width; ++u) {
       const std::size_t i = std::size_t{v} * image.width + u;
       const std::uint16_t d = image.depth[i];
-      if (d == 0) {
+      if (d == 0 || d == kSaturatedDepth) {
         cloud.points[i] = Eigen::Vector3f(nan, nan, nan);
         continue;
       }

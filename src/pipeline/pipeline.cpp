@@ -125,6 +125,15 @@ PipelineResult RunPipeline(const PointCloud& cloud, const Foot& foot,
   internal::StageClock total;
   // Stages 1 (up and index) in the finder's constructor, which validates the options.
   const FootholdFinder finder(cloud, foot, options);
+  PipelineResult result = RunPipeline(finder, progress);
+  total.Stop(&result.timings.total_s, &result.cpu_timings.total_s);
+  return result;
+}
+
+PipelineResult RunPipeline(const FootholdFinder& finder, const PipelineProgress& progress) {
+  internal::StageClock total;
+  const PointCloud& cloud = finder.cloud();
+  const PipelineOptions& options = finder.options();
   PipelineResult result{PatchMap(finder.up().up_W, options.cell_size_m > 0.0 ? options.cell_size_m
                                                                              : finder.radius_m()),
                         {},
@@ -176,7 +185,10 @@ PipelineResult RunPipeline(const PointCloud& cloud, const Foot& foot,
     }
   }
   stage.Stop(&result.timings.map_s, &result.cpu_timings.map_s);
+  // The finder's preparation (stage 1) counts in the total.
   total.Stop(&result.timings.total_s, &result.cpu_timings.total_s);
+  result.timings.total_s += finder.up_s() + finder.index_s();
+  result.cpu_timings.total_s += finder.up_cpu_s() + finder.index_cpu_s();
   return result;
 }
 

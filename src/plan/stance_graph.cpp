@@ -151,24 +151,28 @@ std::optional<std::array<int, 2>> StanceGraph::StartFootholds(std::string* reaso
     const double sign = side == 0 ? 1.0 : -1.0;
     // The nominal place first, then places around it, nearest first, up to kStartSearch_m.
     const Eigen::Vector2d nominal = mid + sign * 0.5 * robot_.stance_width_m * left;
-    std::optional<int> id;
+    // -1 until a place is found (a plain int: under ThreadSanitizer, GCC 12's
+    // -Wmaybe-uninitialized misread an optional that was reset inside this loop).
+    int found = -1;
     for (const Eigen::Vector2d& d : StartOffsets(0.025)) {
-      id = Query(nominal + d, lo, hi, yaw, &stats);
+      const std::optional<int> id = Query(nominal + d, lo, hi, yaw, &stats);
+      if (!id.has_value()) continue;
       // The right foot keeps its distance from the left.
-      if (id.has_value() && side == 1 &&
+      if (side == 1 &&
           (*id == ids[0] ||
            ConvexPolygonGap(outline_[static_cast<std::size_t>(ids[0])],
                             outline_[static_cast<std::size_t>(*id)]) < robot_.min_sole_gap_m)) {
-        id.reset();
+        continue;
       }
-      if (id.has_value()) break;
+      found = *id;
+      break;
     }
-    if (!id.has_value()) {
+    if (found < 0) {
       *reason = std::string("no stable foothold for the ") + (side == 0 ? "left" : "right") +
                 " foot within " + FormatMetres(kStartSearch_m) + " m of its place at the start";
       return std::nullopt;
     }
-    ids[static_cast<std::size_t>(side)] = *id;
+    ids[static_cast<std::size_t>(side)] = found;
   }
   if (ids[0] == ids[1] ||
       ConvexPolygonGap(outline_[static_cast<std::size_t>(ids[0])],

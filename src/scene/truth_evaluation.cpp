@@ -106,9 +106,9 @@ std::string_view ToString(FootholdVerdict verdict) {
   return "unknown";
 }
 
-TruthEvaluation EvaluateFootholds(const Terrain& terrain, const DepthCamera& camera,
-                                  const SimulatedScan& scan, const std::vector<SoleClaim>& claims,
-                                  const TruthEvaluationOptions& options) {
+GroundCoverage CoverGround(const DepthCamera& camera, const SimulatedScan& scan,
+                           const std::vector<SoleClaim>& soles,
+                           const TruthEvaluationOptions& options) {
   options.Validate();
   const std::size_t pixels =
       static_cast<std::size_t>(camera.intrinsics.width) * camera.intrinsics.height;
@@ -116,24 +116,17 @@ TruthEvaluation EvaluateFootholds(const Terrain& terrain, const DepthCamera& cam
                    scan.normal_W.size() == pixels,
                "scan.status.size", scan.status.size(),
                "must equal the camera's width x height (" + std::to_string(pixels) + ")");
-  TruthEvaluation out;
   std::vector<Rectangle> safe;
-  for (std::size_t c = 0; c < claims.size(); ++c) {
-    const SoleClaim& claim = claims[c];
-    RequireValue(claim.half_extents_m.x() > 0.0 && claim.half_extents_m.y() > 0.0,
+  for (std::size_t c = 0; c < soles.size(); ++c) {
+    const SoleClaim& sole = soles[c];
+    RequireValue(sole.half_extents_m.x() > 0.0 && sole.half_extents_m.y() > 0.0,
                  "claims[" + std::to_string(c) + "].half_extents_m.minCoeff",
-                 claim.half_extents_m.minCoeff(), "must be > 0 (m)");
-    out.footholds.push_back(Judge(terrain, claim, options));
-    if (!claim.stable) continue;
-    ++out.stable;
-    if (out.footholds.back().verdict != FootholdVerdict::kSafe) continue;
-    ++out.stable_safe;
-    const double reach = claim.half_extents_m.norm() + options.coverage_distance_m;
-    safe.push_back(
-        {claim.X_WS.R().transpose(), claim.X_WS.t(), claim.half_extents_m, reach * reach});
+                 sole.half_extents_m.minCoeff(), "must be > 0 (m)");
+    const double reach = sole.half_extents_m.norm() + options.coverage_distance_m;
+    safe.push_back({sole.X_WS.R().transpose(), sole.X_WS.t(), sole.half_extents_m, reach * reach});
   }
-  if (out.stable > 0) out.precision = static_cast<double>(out.stable_safe) / out.stable;
-
+  GroundCoverage out;
+  out.pixels.assign(pixels, 0);
   const double cos_max_slope = std::cos(options.max_slope_deg * M_PI / 180.0);
   const Eigen::Vector3d c_W = camera.X_WC.t();
   const Eigen::Vector3d axis_W = camera.X_WC.R().col(2);
@@ -150,8 +143,9 @@ TruthEvaluation EvaluateFootholds(const Terrain& terrain, const DepthCamera& cam
     const double depth = range * cos_axis;
     const double cos_incidence = std::max(std::abs(ray_W.dot(n_W)) / range, 1e-3);
     const double area = depth * depth * cos_axis * pixel_solid_angle / cos_incidence;
-    out.seen_ground_m2 += area;
-    ++out.seen_ground_pixels;
+    out.seen_m2 += area;
+    ++out.seen_pixels;
+    out.pixels[i] = 1;
     for (const Rectangle& r : safe) {
       const Eigen::Vector3d d_W = p_W - r.t_W;
       if (d_W.squaredNorm() > r.reach2) continue;
@@ -159,12 +153,60 @@ TruthEvaluation EvaluateFootholds(const Terrain& terrain, const DepthCamera& cam
       const double dx = std::max(std::abs(q_S.x()) - r.half.x(), 0.0);
       const double dy = std::max(std::abs(q_S.y()) - r.half.y(), 0.0);
       if (dx * dx + dy * dy + q_S.z() * q_S.z() <= d2_max) {
-        out.covered_ground_m2 += area;
-        ++out.covered_ground_pixels;
+        out.covered_m2 += area;
+        ++out.covered_pixels;
+        out.pixels[i] = 2;
         break;
       }
     }
   }
+  return out;
+}
+
+std::vector<FootholdTruth> JudgeFootholds(const Terrain& terrain,
+                                          const std::vector<SoleClaim>& claims,
+                                          const TruthEvaluationOptions& options) {
+  options.Validate();
+  std::vector<FootholdTruth> out;
+  out.reserve(claims.size());
+  for (std::size_t c = 0; c < claims.size(); ++c) {
+    const SoleClaim& claim = claims[c];
+    RequireValue(claim.half_extents_m.x() > 0.0 && claim.half_extents_m.y() > 0.0,
+                 "claims[" + std::to_string(c) + "].half_extents_m.minCoeff",
+                 claim.half_extents_m.minCoeff(), "must be > 0 (m)");
+    out.push_back(Judge(terrain, claim, options));
+  }
+  return out;
+}
+
+std::vector<SoleClaim> SafeStableClaims(const std::vector<SoleClaim>& claims,
+                                        const std::vector<FootholdTruth>& truths) {
+  RequireValue(truths.size() == claims.size(), "truths.size()", truths.size(),
+               "must equal claims.size() = " + std::to_string(claims.size()));
+  std::vector<SoleClaim> out;
+  for (std::size_t c = 0; c < claims.size(); ++c) {
+    if (claims[c].stable && truths[c].verdict == FootholdVerdict::kSafe) out.push_back(claims[c]);
+  }
+  return out;
+}
+
+TruthEvaluation EvaluateFootholds(const Terrain& terrain, const DepthCamera& camera,
+                                  const SimulatedScan& scan, const std::vector<SoleClaim>& claims,
+                                  const TruthEvaluationOptions& options) {
+  TruthEvaluation out;
+  out.footholds = JudgeFootholds(terrain, claims, options);
+  for (std::size_t c = 0; c < claims.size(); ++c) {
+    if (!claims[c].stable) continue;
+    ++out.stable;
+    out.stable_safe += out.footholds[c].verdict == FootholdVerdict::kSafe;
+  }
+  if (out.stable > 0) out.precision = static_cast<double>(out.stable_safe) / out.stable;
+  const GroundCoverage ground =
+      CoverGround(camera, scan, SafeStableClaims(claims, out.footholds), options);
+  out.seen_ground_m2 = ground.seen_m2;
+  out.covered_ground_m2 = ground.covered_m2;
+  out.seen_ground_pixels = ground.seen_pixels;
+  out.covered_ground_pixels = ground.covered_pixels;
   if (out.seen_ground_m2 > 0.0) out.coverage = out.covered_ground_m2 / out.seen_ground_m2;
   return out;
 }

@@ -53,7 +53,10 @@ TEST(DepthImageToCloud, MatchesTheFormulaOnEveryPixel) {
     const std::uint32_t w = 1 + rng() % 80;
     const std::uint32_t h = 1 + rng() % 60;
     std::vector<std::uint16_t> depth(std::size_t{w} * h);
-    for (std::uint16_t& d : depth) d = (rng() % 5 == 0) ? 0 : static_cast<std::uint16_t>(rng());
+    for (std::uint16_t& d : depth) {
+      const unsigned pick = rng() % 10;
+      d = pick < 2 ? 0 : pick == 2 ? kSaturatedDepth : static_cast<std::uint16_t>(rng());
+    }
     const PinholeIntrinsics k{300.0 + rng() % 300, 300.0 + rng() % 300, 0.5 * w + rng() % 7,
                               0.5 * h - rng() % 7};
     const double scale = trial % 2 ? 5000.0 : 1000.0;
@@ -69,7 +72,7 @@ TEST(DepthImageToCloud, MatchesTheFormulaOnEveryPixel) {
       for (std::uint32_t u = 0; u < w; ++u) {
         const std::size_t i = std::size_t{v} * w + u;
         const Eigen::Vector3f& p = c.points[i];
-        if (depth[i] == 0) {
+        if (depth[i] == 0 || depth[i] == kSaturatedDepth) {
           ASSERT_TRUE(p.array().isNaN().all());
           continue;
         }
@@ -169,7 +172,7 @@ TEST(ReadDepthPngReal, TumDepth) {
   EXPECT_EQ(CountValidPoints(c), 248250u);
   const Eigen::AlignedBox3f box = ValidBounds(c);
   EXPECT_GT(box.min().z(), 0.3f);   // The Kinect's near limit is about 0.5 m.
-  EXPECT_LT(box.max().z(), 13.2f);  // 65535 / 5000 m.
+  EXPECT_LT(box.max().z(), 13.2f);  // 65534 / 5000 m.
   // Frame check on real data: rows below the principal point are below the camera (y down).
   std::size_t below = 0;
   std::size_t bottom = 0;

@@ -89,4 +89,10 @@ class FootholdFinder {
   std::unique_ptr<FootprintGrids> grids_;
 };
 
+/// Stages 2 to 5 of the pipeline (pipeline.h) on a prepared finder: RunPipeline(cloud, foot,
+/// options) is this on FootholdFinder(cloud, foot, options). For a caller that also wants the
+/// finder (its noise model, its index) for the same frame. The total time includes the finder's
+/// up and index times.
+PipelineResult RunPipeline(const FootholdFinder& finder, const PipelineProgress& progress = {});
+
 }  // namespace foothold

@@ -22,6 +22,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <string_view>
 #include <vector>
@@ -91,6 +92,33 @@ struct TruthEvaluation {
   std::size_t seen_ground_pixels = 0;     ///< The seen up-facing ground's pixels.
   std::size_t covered_ground_pixels = 0;  ///< Of those, the covered ones.
 };
+
+/// The truth about each claim (the first half of EvaluateFootholds), in order.
+/// @throws std::invalid_argument if the options are invalid or a claim's half extents are not
+///     > 0.
+std::vector<FootholdTruth> JudgeFootholds(const Terrain& terrain,
+                                          const std::vector<SoleClaim>& claims,
+                                          const TruthEvaluationOptions& options = {});
+
+/// The claims that are stable and truly safe (truths from JudgeFootholds, one per claim).
+/// @throws std::invalid_argument if the sizes differ.
+std::vector<SoleClaim> SafeStableClaims(const std::vector<SoleClaim>& claims,
+                                        const std::vector<FootholdTruth>& truths);
+
+/// The seen up-facing ground of one scan and the part of it near `soles`, each taken as safe
+/// (the second half of EvaluateFootholds, on SafeStableClaims).
+struct GroundCoverage {
+  double seen_m2 = 0.0;
+  double covered_m2 = 0.0;
+  std::size_t seen_pixels = 0;
+  std::size_t covered_pixels = 0;
+  /// Per pixel (row-major): 0 not seen up-facing ground, 1 seen, 2 seen and covered.
+  std::vector<std::uint8_t> pixels;
+};
+/// @throws std::invalid_argument as EvaluateFootholds.
+GroundCoverage CoverGround(const DepthCamera& camera, const SimulatedScan& scan,
+                           const std::vector<SoleClaim>& soles,
+                           const TruthEvaluationOptions& options = {});
 
 /// Judges `claims` against `terrain` and the scan `scan` that `camera` made of it (see the file
 /// comment). @throws std::invalid_argument if the options are invalid, a claim's half extents

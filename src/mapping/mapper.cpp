@@ -1,0 +1,336 @@
+#include "foothold/mapping/mapper.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "common/stage_clock.h"
+#include "foothold/cloud/transform_cloud.h"
+#include "foothold/common/error.h"
+#include "foothold/map/ground_frame.h"
+#include "foothold/pipeline/foothold_finder.h"
+#include "mapping/frame_grid.h"
+
+namespace foothold {
+namespace {
+
+constexpr double kRadPerDeg = M_PI / 180.0;
+// Cells are keyed by integer ground coordinates, clamped as PatchMap clamps them, so that the
+// mapper's cells are exactly the PatchMap's (same floor of the same products).
+constexpr std::int64_t kRowStride = std::int64_t{1} << 32;
+
+std::int64_t CellIndex(double g, double cell_m) {
+  return static_cast<std::int64_t>(std::clamp(std::floor(g / cell_m), -2.0e9, 2.0e9));
+}
+
+// The median of `values` (reordered); NaN when empty.
+double Median(std::vector<double>* values) {
+  if (values->empty()) return std::numeric_limits<double>::quiet_NaN();
+  const auto mid = values->begin() + static_cast<std::ptrdiff_t>(values->size() / 2);
+  std::nth_element(values->begin(), mid, values->end());
+  if (values->size() % 2 == 1) return *mid;
+  return 0.5 * (*mid + *std::max_element(values->begin(), mid));
+}
+
+}  // namespace
+
+struct Mapper::Entry {
+  explicit Entry(MapPatch p) : patch(std::move(p)) {}
+  MapPatch patch;
+  Eigen::Vector3d n_W = Eigen::Vector3d::UnitZ();  // the sole normal
+  Eigen::Vector2d g_G = Eigen::Vector2d::Zero();   // the sole centre on the ground
+  std::int64_t ix = 0, iy = 0;                     // its cell
+  double sigma_m = 0.0;                            // the sensor's noise there
+  double range_m = 0.0;                            // its distance to its frame's sensor
+  std::size_t frame = 0;                           // the frame it came from
+  std::size_t observations = 1;                    // frames that saw it
+  std::size_t seen_frame = 0;                      // the last frame that saw it again
+  std::uint64_t order = 0;                         // when its cell was filled
+  std::int64_t key() const { return ix * kRowStride + iy; }
+};
+
+struct Mapper::Store {
+  std::optional<GroundFrame> ground;
+  std::unordered_map<std::int64_t, Entry> cells;
+  std::uint64_t next_order = 0;
+  std::optional<PatchMap> cache;
+};
+
+Mapper::Mapper(const Foot& foot, const MapperOptions& options)
+    : foot_(foot.Clone()), options_(options), store_(std::make_unique<Store>()) {
+  options_.Validate();
+}
+
+Mapper::~Mapper() = default;
+Mapper::Mapper(Mapper&&) noexcept = default;
+Mapper& Mapper::operator=(Mapper&&) noexcept = default;
+
+MapUpdate Mapper::Add(const PointCloud& cloud_S, const Pose& X_WS) {
+  ValidatePointCloud(cloud_S);
+  MapUpdate update;
+  update.frame = frames_;
+  internal::StageClock clock;
+  double cpu_s = 0.0;
+  if (frames_ == 0) {
+    if (options_.pipeline.up_W.has_value()) {
+      up_ = UpEstimate{};
+      up_.up_W = options_.pipeline.up_W->normalized();
+      up_.source = UpSource::kGiven;
+      up_.explanation = "up given";
+    } else {
+      // The first frame in its own sensor frame, where the camera-frame rules apply.
+      up_ = EstimateUp(cloud_S, cloud_S.sensor_origin);
+      up_.up_W = (X_WS.R() * up_.up_W).normalized();
+      char up_text[96];
+      std::snprintf(up_text, sizeof(up_text),
+                    "world up (%.3f, %.3f, %.3f) from the first frame, where ", up_.up_W.x(),
+                    up_.up_W.y(), up_.up_W.z());
+      up_.explanation = up_text + up_.explanation;
+    }
+    store_->ground.emplace(up_.up_W);
+  }
+  const PointCloud cloud_W = TransformCloud(cloud_S, X_WS);
+  sensor_W_ = cloud_W.sensor_origin;
+  clock.Stop(&update.transform_s, &cpu_s);
+
+  PipelineOptions pipeline = options_.pipeline;
+  pipeline.up_W = up_.up_W;
+  const FootholdFinder finder(cloud_W, *foot_, pipeline);
+  const PipelineResult result = RunPipeline(finder);
+  if (frames_ == 0) {
+    radius_m_ = result.radius_m;
+    cell_size_m_ = result.map.cell_size_m();
+  }
+  update.pipeline_timings = result.timings;
+  update.seeds = result.seeds.size();
+  update.footholds = result.map.patches().size();
+  clock.Stop(&cpu_s, &cpu_s);
+
+  const std::size_t k = frames_;
+  const GroundFrame& ground = *store_->ground;
+  auto& cells = store_->cells;
+  const double merge_m =
+      options_.merge_distance_m > 0.0 ? options_.merge_distance_m : 0.5 * cell_size_m_;
+  const double cos_angle = std::cos(options_.same_surface_angle_deg * kRadPerDeg);
+  const double pose_rad = options_.pose_error_deg * kRadPerDeg;
+  const double footprint_m = foot_->FootprintRadius();
+  const Eigen::Vector2d sensor_G = ground.Ground(sensor_W_);
+
+  const auto make_entry = [&](const MapPatch& patch) {
+    Entry e(patch);
+    e.n_W = patch.contact.has_value() && patch.contact->contact.has_value()
+                ? patch.contact->contact->X_WS.R().col(2)
+                : patch.patch.pose().R().col(2);
+    e.g_G = ground.Ground(patch.p_W);
+    e.ix = CellIndex(e.g_G.x(), cell_size_m_);
+    e.iy = CellIndex(e.g_G.y(), cell_size_m_);
+    e.sigma_m = patch.noise_sigma_m.value_or(0.0);
+    e.range_m = (patch.p_W - sensor_W_).norm();
+    e.frame = k;
+    e.seen_frame = k;
+    return e;
+  };
+  // The same-surface tolerance between a newer and an older foothold (mapper_options.h).
+  const auto tolerance = [&](double newer_sigma_m, double newer_range_m, double older_sigma_m) {
+    return options_.surface_sigmas * std::hypot(newer_sigma_m, older_sigma_m) +
+           options_.pose_error_m + pose_rad * newer_range_m;
+  };
+  const auto same_surface = [&](const Entry& newer, const Entry& older) {
+    if (newer.n_W.dot(older.n_W) < cos_angle) return false;
+    const double tol = tolerance(newer.sigma_m, newer.range_m, older.sigma_m);
+    const Eigen::Vector3d d_W = newer.patch.p_W - older.patch.p_W;
+    return std::abs(older.n_W.dot(d_W)) <= tol && std::abs(newer.n_W.dot(d_W)) <= tol;
+  };
+  // Whether a keeps over b: the smaller noise sigma (within 10 %: equal), then the higher score.
+  const auto better = [](const Entry& a, const Entry& b) {
+    if (a.sigma_m < 0.9 * b.sigma_m) return true;
+    if (b.sigma_m < 0.9 * a.sigma_m) return false;
+    return a.patch.score > b.patch.score;
+  };
+  const double inf = std::numeric_limits<double>::infinity();
+  const bool bounded = std::isfinite(options_.region_radius_m);
+  const Eigen::Vector2d clip(bounded ? options_.region_radius_m : inf,
+                             bounded ? options_.region_radius_m : inf);
+  const internal::FrameGrid grid(cloud_W, ground, footprint_m, sensor_G - clip, sensor_G + clip,
+                                 options_.max_judge_points);
+  // Whether the frame shows the map foothold e changed (mapper.h, step 3): of the frame's points
+  // over its sole's footprint (counter-clockwise outline in S), too few lie on the sole plane, or
+  // too many above it.
+  const std::vector<Eigen::Vector2d> outline_S = foot_->FootprintOutline(32);
+  const auto inside_outline = [&](const Eigen::Vector2d& q) {
+    for (std::size_t i = 0; i < outline_S.size(); ++i) {
+      const Eigen::Vector2d& a = outline_S[i];
+      const Eigen::Vector2d& b = outline_S[(i + 1) % outline_S.size()];
+      const Eigen::Vector2d ab = b - a, aq = q - a;
+      if (ab.x() * aq.y() - ab.y() * aq.x() < 0.0) return false;
+    }
+    return true;
+  };
+  const auto changed = [&](const Entry& e) {
+    const Pose& X_WS = e.patch.contact.has_value() && e.patch.contact->contact.has_value()
+                           ? e.patch.contact->contact->X_WS
+                           : e.patch.patch.pose();
+    const double tol =
+        tolerance(finder.NoiseSigma(e.patch.p_W), (e.patch.p_W - sensor_W_).norm(), e.sigma_m);
+    std::size_t seen = 0, consistent = 0, above = 0;
+    grid.ForEachNear(e.g_G, footprint_m, [&](const Eigen::Vector3f& p) {
+      const Eigen::Vector3d q_S = X_WS.ToLocal(p.cast<double>());
+      if (!inside_outline(q_S.head<2>())) return;
+      ++seen;
+      if (std::abs(q_S.z()) <= tol) {
+        ++consistent;
+      } else if (q_S.z() > tol) {
+        ++above;
+      }
+    });
+    return seen >= options_.min_seen_points &&
+           (above > options_.max_obstacle_points ||
+            static_cast<double>(consistent) < options_.min_consistent_share * seen);
+  };
+
+  std::vector<Entry> incoming;
+  incoming.reserve(result.map.patches().size());
+  for (const MapPatch& patch : result.map.patches()) incoming.push_back(make_entry(patch));
+
+  // The pose check, against the map as it was before the frame.
+  std::vector<double> offsets, tolerances;
+  for (const Entry& f : incoming) {
+    for (std::int64_t dx = -1; dx <= 1; ++dx) {
+      for (std::int64_t dy = -1; dy <= 1; ++dy) {
+        const auto it = cells.find((f.ix + dx) * kRowStride + f.iy + dy);
+        if (it == cells.end()) continue;
+        const Entry& e = it->second;
+        if ((e.g_G - f.g_G).norm() > cell_size_m_ || f.n_W.dot(e.n_W) < cos_angle) continue;
+        offsets.push_back(e.n_W.dot(f.patch.p_W - e.patch.p_W));
+        // The median offset averages the noise away: its tolerance is the pose error budget,
+        // with two sigmas of noise to spare.
+        tolerances.push_back(options_.pose_error_m + pose_rad * f.range_m +
+                             2.0 * std::hypot(f.sigma_m, e.sigma_m));
+      }
+    }
+  }
+  update.offset_samples = offsets.size();
+  update.surface_offset_m = Median(&offsets);
+  if (update.offset_samples >= 10) {
+    const double typical_tol = Median(&tolerances);
+    if (std::abs(update.surface_offset_m) > typical_tol) {
+      update.pose_suspect = true;
+      update.warning = "frame " + std::to_string(k) + ": its surfaces lie " +
+                       internal::ToText(std::round(update.surface_offset_m * 1000.0) / 1000.0) +
+                       " m off the map's (median of " + std::to_string(update.offset_samples) +
+                       " footholds; tolerance " +
+                       internal::ToText(std::round(typical_tol * 1000.0) / 1000.0) +
+                       " m): its pose may be off";
+    }
+  }
+
+  // Steps 1 and 2, in the frame's map order.
+  using Cell = std::unordered_map<std::int64_t, Entry>::iterator;
+  std::vector<Cell> matches;
+  for (Entry& f : incoming) {
+    const std::int64_t key = f.key();
+    // Every foothold of the same surface within the merge distance, or in f's own cell.
+    matches.clear();
+    for (std::int64_t dx = -1; dx <= 1; ++dx) {
+      for (std::int64_t dy = -1; dy <= 1; ++dy) {
+        const auto it = cells.find((f.ix + dx) * kRowStride + f.iy + dy);
+        if (it == cells.end()) continue;
+        const bool own_cell = dx == 0 && dy == 0;
+        if ((own_cell || (it->second.g_G - f.g_G).norm() <= merge_m) &&
+            same_surface(f, it->second)) {
+          matches.push_back(it);
+        }
+      }
+    }
+    auto occupant = cells.find(key);
+    if (!matches.empty()) {
+      ++update.merged;
+      const bool occupant_matches =
+          std::find(matches.begin(), matches.end(), occupant) != matches.end();
+      const bool cell_free = occupant == cells.end() || occupant_matches ||
+                             changed(occupant->second) ||
+                             f.patch.score > occupant->second.patch.score;
+      const bool best = std::all_of(matches.begin(), matches.end(),
+                                    [&](const Cell& m) { return better(f, m->second); });
+      std::size_t observations = 0;
+      for (const Cell& m : matches) observations = std::max(observations, m->second.observations);
+      if (!best || !cell_free) {
+        // Seen again, and kept as it was.
+        for (const Cell& m : matches) m->second.seen_frame = k;
+        const auto nearest =
+            std::min_element(matches.begin(), matches.end(), [&](const Cell& a, const Cell& b) {
+              return (a->second.g_G - f.g_G).norm() < (b->second.g_G - f.g_G).norm();
+            });
+        ++(*nearest)->second.observations;
+        continue;
+      }
+      // f supersedes them all; its cell keeps its place in the map's order.
+      f.observations = observations + 1;
+      f.order = occupant != cells.end() ? occupant->second.order : store_->next_order++;
+      for (const Cell& m : matches) {
+        if (m != occupant) cells.erase(m);
+      }
+      if (occupant != cells.end()) {
+        occupant->second = std::move(f);
+      } else {
+        cells.emplace(key, std::move(f));
+      }
+      continue;
+    }
+    if (occupant == cells.end()) {
+      ++update.added;
+      f.order = store_->next_order++;
+      cells.emplace(key, std::move(f));
+    } else if (changed(occupant->second) || f.patch.score > occupant->second.patch.score) {
+      ++update.replaced;
+      f.order = occupant->second.order;
+      occupant->second = std::move(f);
+    } else {
+      ++update.outranked;
+    }
+  }
+  // Step 3: what the frame shows changed; step 4: the rolling region.
+  for (auto it = cells.begin(); it != cells.end();) {
+    const Entry& e = it->second;
+    if ((e.g_G - sensor_G).norm() > options_.region_radius_m) {
+      ++update.evicted;
+      it = cells.erase(it);
+    } else if (e.frame != k && e.seen_frame != k && changed(e)) {
+      ++update.changed;
+      it = cells.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  store_->cache.reset();
+  update.map_size = cells.size();
+  ++frames_;
+  clock.Stop(&update.fusion_s, &cpu_s);
+  return update;
+}
+
+const PatchMap& Mapper::map() const {
+  if (frames_ == 0) throw std::logic_error("Mapper::map(): no frame added yet (no up, no ground)");
+  if (!store_->cache.has_value()) {
+    std::vector<const Entry*> entries;
+    entries.reserve(store_->cells.size());
+    for (const auto& [key, entry] : store_->cells) entries.push_back(&entry);
+    std::sort(entries.begin(), entries.end(),
+              [](const Entry* a, const Entry* b) { return a->order < b->order; });
+    PatchMap map(up_.up_W, cell_size_m_);
+    for (const Entry* e : entries) {
+      MapPatch patch = e->patch;
+      patch.extra["frame"] = e->frame;
+      patch.extra["observations"] = e->observations;
+      map.Insert(std::move(patch));
+    }
+    store_->cache.emplace(std::move(map));
+  }
+  return *store_->cache;
+}
+
+}  // namespace foothold
