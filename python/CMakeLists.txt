@@ -56,7 +56,7 @@ set_target_properties(foothold_python PROPERTIES OUTPUT_NAME _foothold
   LIBRARY_OUTPUT_DIRECTORY "${FOOTHOLD_PYTHON_PACKAGE_DIR}")
 
 # The pure-Python part of the package, copied next to the extension.
-set(FOOTHOLD_PYTHON_FILES __init__.py __init__.pyi py.typed)
+set(FOOTHOLD_PYTHON_FILES __init__.py __init__.pyi py.typed dask.py)
 foreach(file ${FOOTHOLD_PYTHON_FILES})
   add_custom_command(TARGET foothold_python POST_BUILD
     COMMAND ${CMAKE_COMMAND} -E copy_if_different
@@ -66,7 +66,8 @@ endforeach()
 # Re-copy when only a Python file changed.
 set_property(TARGET foothold_python APPEND PROPERTY LINK_DEPENDS
   "${CMAKE_CURRENT_SOURCE_DIR}/foothold/__init__.py"
-  "${CMAKE_CURRENT_SOURCE_DIR}/foothold/__init__.pyi")
+  "${CMAKE_CURRENT_SOURCE_DIR}/foothold/__init__.pyi"
+  "${CMAKE_CURRENT_SOURCE_DIR}/foothold/dask.py")
 
 set(FOOTHOLD_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE PATH
     "Where `cmake --install` puts the Python package foothold/ (relative to the prefix)")

@@ -34,8 +34,8 @@ case "$mode" in
       # tests and benchmarks (PCL, Ceres and NLopt are peers to compare against, not
       # dependencies)
       libgtest-dev libgmock-dev libbenchmark-dev libpcl-dev libceres-dev libnlopt-cxx-dev
-      # Python module
-      python3-dev python3-numpy python3-pytest pybind11-dev
+      # Python module, and its Dask path's test (a local cluster: foothold.dask)
+      python3-dev python3-numpy python3-pytest pybind11-dev python3-dask python3-distributed
       # HTML viewer: its end-to-end test screenshots pages with headless Chromium
       chromium
     )

@@ -7,8 +7,9 @@
 //     matched to the frames by order or by the timestamp in their file names (--match);
 //  2. a 4x4 camera-to-world matrix file beside the frame (the 7-Scenes / 3DMatch layout:
 //     frame-000150.pose.txt beside frame-000150.depth.png);
-//  3. the cloud's VIEWPOINT: a cloud registered in the world, its points in W and the sensor's
-//     pose in W as its viewpoint (as `foothold scene` writes), taken as it is.
+//  3. the cloud's VIEWPOINT, when it is not the identity (which every PCD writer puts by
+//     default): a cloud registered in the world, its points in W and the sensor's pose in W as
+//     its viewpoint (as `foothold scene` writes), taken as it is.
 
 #include <unistd.h>
 
@@ -20,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
 #include "cloud_input.h"
@@ -123,12 +125,14 @@ void RunMap(const MapArgs& args) {
     Pose X_WS;
     if (poses[i].has_value()) {
       X_WS = *poses[i];
-    } else if (!cloud.has_viewpoint) {
+    } else if (!cloud.has_viewpoint ||
+               (cloud.sensor_origin.isZero() &&
+                cloud.sensor_orientation.angularDistance(Eigen::Quaterniond::Identity()) == 0.0)) {
       throw ParseError(args.clouds[i] +
                        ": no pose for this frame: give --poses TRAJ.txt, put a 4x4 pose matrix "
                        "file " +
                        PoseMatrixPathFor(args.clouds[i]).string() +
-                       " beside it, or a VIEWPOINT in it");
+                       " beside it, or a VIEWPOINT (not the identity) in it");
     }
     const MapUpdate u = mapper.Add(cloud, X_WS);
     const double frame_s = u.transform_s + u.pipeline_timings.total_s + u.fusion_s;

@@ -2,6 +2,7 @@
 #include <pybind11/operators.h>
 
 #include "bindings.h"
+#include "foothold/common/error.h"
 #include "foothold/geometry/pose.h"
 #include "foothold/geometry/so3.h"
 
@@ -29,6 +30,14 @@ void BindGeometry(py::module_& m) {
       .def_static("from_rotation", &Pose::FromRotation, py::arg("R_WL"), py::arg("t_WL"),
                   "Pose from a rotation matrix (orthonormal to ~1e-9) and a translation (m). "
                   "Raises ValueError if an entry is not finite.")
+      .def(py::pickle([](const Pose& X) { return py::make_tuple(X.r(), X.t()); },
+                      [](const py::tuple& state) {
+                        RequireValue(state.size() == 2, "Pose state size", state.size(),
+                                     "must be 2 (r, t)");
+                        return Pose(state[0].cast<Eigen::Vector3d>(),
+                                    state[1].cast<Eigen::Vector3d>());
+                      }),
+           "Pickled as (r, t), its exact state.")
       .def_property_readonly("r", &Pose::r, "Rotation vector (rad).")
       .def_property_readonly("t", &Pose::t, "Translation (m).")
       .def_property_readonly("R", &Pose::R, "Rotation matrix.")

@@ -1,8 +1,10 @@
 // Bindings of the multi-frame mapper (C++ mapping/) and of the pose files it reads (io/
 // pose_file.h): Mapper, MapperOptions, MapUpdate, read_tum_trajectory, read_pose_matrix,
 // transform_cloud.
+#include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <pybind11/eigen.h>
 #include <pybind11/pybind11.h>
@@ -93,6 +95,55 @@ void BindMapping(py::module_& m) {
           "to_json", [](const MapUpdate& u) { return ToPython(MapUpdateToJson(u)); },
           "The update as a dict (what `foothold map` writes under \"updates\").");
 
+  py::class_<FrameAnalysis>(m, "FrameAnalysis",
+                            "One frame analysed for the map (analyze_frame): what Mapper.fuse "
+                            "needs of it. Picklable (as the CBOR of its JSON), so frames can be "
+                            "analysed on other processes or machines (foothold.dask).")
+      .def_readonly("footholds", &FrameAnalysis::footholds, "The frame's own map entries, in W.")
+      .def_property_readonly("judge_points_W",
+                             [](const FrameAnalysis& a) {
+                               std::vector<Eigen::Vector3d> points;
+                               for (const Eigen::Vector3f& p : a.judge_points_W) {
+                                 points.push_back(p.cast<double>());
+                               }
+                               return ToArray(std::move(points));
+                             })
+      .def_readonly("sensor_W", &FrameAnalysis::sensor_W)
+      .def_readonly("up_W", &FrameAnalysis::up_W)
+      .def_readonly("cell_size_m", &FrameAnalysis::cell_size_m)
+      .def_readonly("seeds", &FrameAnalysis::seeds)
+      .def("to_json", [](const FrameAnalysis& a) { return ToPython(FrameAnalysisToJson(a)); })
+      .def(py::pickle(
+          [](const FrameAnalysis& a) {
+            const std::vector<std::uint8_t> cbor = nlohmann::json::to_cbor(FrameAnalysisToJson(a));
+            return py::bytes(reinterpret_cast<const char*>(cbor.data()), cbor.size());
+          },
+          [](const py::bytes& state) {
+            const std::string bytes = state;
+            return FrameAnalysisFromJson(nlohmann::json::from_cbor(bytes));
+          }));
+  m.def(
+      "mapper_world_up",
+      [](const py::object& cloud, const Pose& X_WS, const MapperOptions& options) {
+        PointCloud storage;
+        return MapperWorldUp(CloudArgument(cloud, "cloud_S", &storage), X_WS, options);
+      },
+      py::arg("cloud_S"), py::arg("X_WS"), py::arg("options") = MapperOptions{},
+      "The world's up for a map whose first frame is cloud_S at X_WS: options.pipeline.up_W, "
+      "else found on the frame in its sensor frame and carried into W.");
+  m.def(
+      "analyze_frame",
+      [](const py::object& cloud, const Pose& X_WS, const Foot& foot,
+         const MapperOptions& options, const Eigen::Vector3d& up_W) {
+        PointCloud storage;
+        const PointCloud& points = CloudArgument(cloud, "cloud_S", &storage);
+        py::gil_scoped_release release;
+        return AnalyzeFrame(points, X_WS, foot, options, up_W);
+      },
+      py::arg("cloud_S"), py::arg("X_WS"), py::arg("foot"), py::arg("options"), py::arg("up_W"),
+      "The pipeline's part of Mapper.add for one frame (with the map's up): fuse the results in "
+      "frame order with Mapper.fuse for the map Mapper.add gives.");
+
   py::class_<Mapper>(m, "Mapper",
                      "A world patch map grown from a sequence of clouds with their sensor poses "
                      "(docs/mapping.md); the same map as `foothold map` for the same frames.")
@@ -109,6 +160,17 @@ void BindMapping(py::module_& m) {
           py::arg("cloud_S"), py::arg("X_WS"),
           "Adds a frame: the cloud in its sensor frame S (a PointCloud or an (N, 3) / (H, W, 3) "
           "array, m) and the pose of S in the world. Returns its MapUpdate.")
+      .def(
+          "fuse",
+          [](Mapper& mapper, const FrameAnalysis& analysis) {
+            py::gil_scoped_release release;
+            return mapper.Fuse(analysis);
+          },
+          py::arg("analysis"),
+          "Fuses a frame analysed by analyze_frame (frames in order): add(cloud, X) is "
+          "fuse(analyze_frame(cloud, X, foot, options, up)).")
+      .def("set_up", &Mapper::set_up, py::arg("up"),
+           "Sets how the map's up was found (mapper_world_up), before the first fuse.")
       .def_property_readonly("map", &Mapper::map, py::return_value_policy::copy,
                              "The map now (a PatchMap copy). Raises RuntimeError before the "
                              "first frame.")

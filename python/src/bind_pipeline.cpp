@@ -295,7 +295,23 @@ void BindResults(py::module_& m) {
       .def_readonly("flat_area_m2", &UpEstimate::flat_area_m2, "All flat cells' area (m^2).")
       .def_readonly("camera_frame", &UpEstimate::camera_frame,
                     "Whether the cloud was taken as a camera-frame cloud.")
-      .def_readonly("explanation", &UpEstimate::explanation, "One sentence for the user.");
+      .def_readonly("explanation", &UpEstimate::explanation, "One sentence for the user.")
+      .def(py::pickle(
+          [](const UpEstimate& u) {
+            return py::make_tuple(u.up_W, static_cast<int>(u.source), u.group_area_m2,
+                                  u.flat_area_m2, u.camera_frame, u.explanation);
+          },
+          [](const py::tuple& t) {
+            RequireValue(t.size() == 6, "UpEstimate state size", t.size(), "must be 6");
+            UpEstimate u;
+            u.up_W = t[0].cast<Eigen::Vector3d>();
+            u.source = static_cast<UpSource>(t[1].cast<int>());
+            u.group_area_m2 = t[2].cast<double>();
+            u.flat_area_m2 = t[3].cast<double>();
+            u.camera_frame = t[4].cast<bool>();
+            u.explanation = t[5].cast<std::string>();
+            return u;
+          }));
   m.def(
       "estimate_up",
       [](const PointCloud& cloud, const std::optional<Eigen::Vector3d>& viewpoint_W) {

@@ -16,6 +16,10 @@ PointCloud TransformCloud(const PointCloud& cloud_A, const Pose& X_BA) {
   cloud_B.sensor_origin = R * cloud_A.sensor_origin + t;
   cloud_B.sensor_orientation =
       (Eigen::Quaterniond(R) * cloud_A.sensor_orientation.normalized()).normalized();
+  // q and -q are one rotation; the one with w >= 0 is written.
+  if (cloud_B.sensor_orientation.w() < 0.0) {
+    cloud_B.sensor_orientation.coeffs() = -cloud_B.sensor_orientation.coeffs();
+  }
   cloud_B.has_viewpoint = true;
   return cloud_B;
 }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include <Eigen/Core>
@@ -15,19 +16,24 @@
 
 namespace foothold::internal {
 
+/// Every s-th valid point of cloud_W (s = ceil(valid / max_points), max_points >= 1) whose
+/// ground position lies in the box [clip_lo_G, clip_hi_G] (m; infinite bounds allowed), in index
+/// order.
+std::vector<Eigen::Vector3f> SampleGroundPoints(const PointCloud& cloud_W,
+                                                const GroundFrame& ground,
+                                                const Eigen::Vector2d& clip_lo_G,
+                                                const Eigen::Vector2d& clip_hi_G,
+                                                std::size_t max_points);
+
 class FrameGrid {
  public:
-  /// Buckets every s-th valid point of cloud_W (s = ceil(valid / max_points)) whose ground
-  /// position lies in the box [clip_lo_G, clip_hi_G] (m; infinite bounds allowed) into square
-  /// cells of about cell_m over the taken points' bounds (larger cells when those would need
-  /// more than kMaxCells). Three passes over the taken points: bounds, counts, placement.
-  FrameGrid(const PointCloud& cloud_W, const GroundFrame& ground, double cell_m,
-            const Eigen::Vector2d& clip_lo_G, const Eigen::Vector2d& clip_hi_G,
-            std::size_t max_points);
+  /// Buckets the points into square cells of about cell_m over their ground bounds (larger
+  /// cells when those would need more than kMaxCells). Three passes: bounds, counts, placement.
+  FrameGrid(std::span<const Eigen::Vector3f> points_W, const GroundFrame& ground, double cell_m);
 
   static constexpr std::size_t kMaxCells = std::size_t{1} << 20;
 
-  /// Calls visit(p_W) for each bucketed point within ground distance radius_m of g_G.
+  /// Calls visit(p_W) for each point within ground distance radius_m of g_G.
   template <typename Visit>
   void ForEachNear(const Eigen::Vector2d& g_G, double radius_m, Visit&& visit) const {
     if (cells_x_ == 0) return;

@@ -69,46 +69,99 @@ Mapper::~Mapper() = default;
 Mapper::Mapper(Mapper&&) noexcept = default;
 Mapper& Mapper::operator=(Mapper&&) noexcept = default;
 
-MapUpdate Mapper::Add(const PointCloud& cloud_S, const Pose& X_WS) {
+UpEstimate MapperWorldUp(const PointCloud& cloud_S, const Pose& X_WS,
+                         const MapperOptions& options) {
   ValidatePointCloud(cloud_S);
-  MapUpdate update;
-  update.frame = frames_;
+  UpEstimate up;
+  if (options.pipeline.up_W.has_value()) {
+    up.up_W = options.pipeline.up_W->normalized();
+    up.source = UpSource::kGiven;
+    up.explanation = "up given";
+    return up;
+  }
+  // The first frame in its own sensor frame, where the camera-frame rules apply.
+  up = EstimateUp(cloud_S, cloud_S.sensor_origin);
+  up.up_W = (X_WS.R() * up.up_W).normalized();
+  char text[96];
+  std::snprintf(text, sizeof(text), "world up (%.3f, %.3f, %.3f) from the first frame, where ",
+                up.up_W.x(), up.up_W.y(), up.up_W.z());
+  up.explanation = text + up.explanation;
+  return up;
+}
+
+FrameAnalysis AnalyzeFrame(const PointCloud& cloud_S, const Pose& X_WS, const Foot& foot,
+                           const MapperOptions& options, const Eigen::Vector3d& up_W) {
+  options.Validate();
+  RequireValue(up_W.allFinite() && up_W.norm() > 0.0, "up_W", up_W.transpose(),
+               "must be finite and nonzero");
+  FrameAnalysis out;
   internal::StageClock clock;
   double cpu_s = 0.0;
+  const PointCloud cloud_W = TransformCloud(cloud_S, X_WS);
+  out.sensor_W = cloud_W.sensor_origin;
+  out.up_W = up_W.normalized();
+  clock.Stop(&out.transform_s, &cpu_s);
+  PipelineOptions pipeline = options.pipeline;
+  pipeline.up_W = out.up_W;
+  const FootholdFinder finder(cloud_W, foot, pipeline);
+  const PipelineResult result = RunPipeline(finder);
+  out.footholds = result.map.patches();
+  out.noise_floor_m = finder.noise_floor_m();
+  out.noise_quadratic_per_m = finder.noise_quadratic_per_m();
+  out.radius_m = result.radius_m;
+  out.cell_size_m = result.map.cell_size_m();
+  out.seeds = result.seeds.size();
+  out.pipeline_timings = result.timings;
+  // The points that judge map footholds: those within the region's box about the sensor.
+  const GroundFrame ground(out.up_W);
+  const Eigen::Vector2d sensor_G = ground.Ground(out.sensor_W);
+  const Eigen::Vector2d reach = Eigen::Vector2d::Constant(options.region_radius_m);
+  out.judge_points_W = internal::SampleGroundPoints(cloud_W, ground, sensor_G - reach,
+                                                    sensor_G + reach, options.max_judge_points);
+  return out;
+}
+
+void Mapper::set_up(const UpEstimate& up) {
+  if (frames_ > 0) throw std::logic_error("Mapper::set_up: the map's up is set by its first frame");
+  up_ = up;
+  up_set_ = true;
+}
+
+MapUpdate Mapper::Add(const PointCloud& cloud_S, const Pose& X_WS) {
+  if (frames_ == 0 && !up_set_) set_up(MapperWorldUp(cloud_S, X_WS, options_));
+  return Fuse(AnalyzeFrame(cloud_S, X_WS, *foot_, options_, up_.up_W));
+}
+
+MapUpdate Mapper::Fuse(const FrameAnalysis& frame) {
+  RequireValue(frame.cell_size_m > 0.0, "FrameAnalysis.cell_size_m", frame.cell_size_m,
+               "must be > 0 (m)");
   if (frames_ == 0) {
-    if (options_.pipeline.up_W.has_value()) {
+    if (!up_set_) {
       up_ = UpEstimate{};
-      up_.up_W = options_.pipeline.up_W->normalized();
+      up_.up_W = frame.up_W.normalized();
       up_.source = UpSource::kGiven;
       up_.explanation = "up given";
-    } else {
-      // The first frame in its own sensor frame, where the camera-frame rules apply.
-      up_ = EstimateUp(cloud_S, cloud_S.sensor_origin);
-      up_.up_W = (X_WS.R() * up_.up_W).normalized();
-      char up_text[96];
-      std::snprintf(up_text, sizeof(up_text),
-                    "world up (%.3f, %.3f, %.3f) from the first frame, where ", up_.up_W.x(),
-                    up_.up_W.y(), up_.up_W.z());
-      up_.explanation = up_text + up_.explanation;
+      up_set_ = true;
     }
     store_->ground.emplace(up_.up_W);
+    radius_m_ = frame.radius_m;
+    cell_size_m_ = frame.cell_size_m;
   }
-  const PointCloud cloud_W = TransformCloud(cloud_S, X_WS);
-  sensor_W_ = cloud_W.sensor_origin;
-  clock.Stop(&update.transform_s, &cpu_s);
-
-  PipelineOptions pipeline = options_.pipeline;
-  pipeline.up_W = up_.up_W;
-  const FootholdFinder finder(cloud_W, *foot_, pipeline);
-  const PipelineResult result = RunPipeline(finder);
-  if (frames_ == 0) {
-    radius_m_ = result.radius_m;
-    cell_size_m_ = result.map.cell_size_m();
-  }
-  update.pipeline_timings = result.timings;
-  update.seeds = result.seeds.size();
-  update.footholds = result.map.patches().size();
-  clock.Stop(&cpu_s, &cpu_s);
+  RequireValue(frame.up_W.normalized().isApprox(up_.up_W, 1e-12), "FrameAnalysis.up_W",
+               frame.up_W.transpose(), "must be the map's up (the first frame's)");
+  RequireValue(frame.cell_size_m == cell_size_m_ && frame.radius_m == radius_m_,
+               "FrameAnalysis.cell_size_m", frame.cell_size_m,
+               "must be the map's (" + internal::ToText(cell_size_m_) +
+                   "): the frame was analysed with other options");
+  MapUpdate update;
+  update.frame = frames_;
+  update.transform_s = frame.transform_s;
+  update.pipeline_timings = frame.pipeline_timings;
+  update.seeds = frame.seeds;
+  update.footholds = frame.footholds.size();
+  sensor_W_ = frame.sensor_W;
+  internal::StageClock clock;
+  double cpu_s = 0.0;
 
   const std::size_t k = frames_;
   const GroundFrame& ground = *store_->ground;
@@ -151,12 +204,7 @@ MapUpdate Mapper::Add(const PointCloud& cloud_S, const Pose& X_WS) {
     if (b.sigma_m < 0.9 * a.sigma_m) return false;
     return a.patch.score > b.patch.score;
   };
-  const double inf = std::numeric_limits<double>::infinity();
-  const bool bounded = std::isfinite(options_.region_radius_m);
-  const Eigen::Vector2d clip(bounded ? options_.region_radius_m : inf,
-                             bounded ? options_.region_radius_m : inf);
-  const internal::FrameGrid grid(cloud_W, ground, footprint_m, sensor_G - clip, sensor_G + clip,
-                                 options_.max_judge_points);
+  const internal::FrameGrid grid(frame.judge_points_W, ground, footprint_m);
   // Whether the frame shows the map foothold e changed (mapper.h, step 3): of the frame's points
   // over its sole's footprint (counter-clockwise outline in S), too few lie on the sole plane, or
   // too many above it.
@@ -174,8 +222,10 @@ MapUpdate Mapper::Add(const PointCloud& cloud_S, const Pose& X_WS) {
     const Pose& X_WS = e.patch.contact.has_value() && e.patch.contact->contact.has_value()
                            ? e.patch.contact->contact->X_WS
                            : e.patch.patch.pose();
-    const double tol =
-        tolerance(finder.NoiseSigma(e.patch.p_W), (e.patch.p_W - sensor_W_).norm(), e.sigma_m);
+    // The frame's noise at e (the pipeline's model: floor + quadratic range^2).
+    const double range_m = (e.patch.p_W - sensor_W_).norm();
+    const double sigma_m = frame.noise_floor_m + frame.noise_quadratic_per_m * range_m * range_m;
+    const double tol = tolerance(sigma_m, range_m, e.sigma_m);
     std::size_t seen = 0, consistent = 0, above = 0;
     grid.ForEachNear(e.g_G, footprint_m, [&](const Eigen::Vector3f& p) {
       const Eigen::Vector3d q_S = X_WS.ToLocal(p.cast<double>());
@@ -193,8 +243,8 @@ MapUpdate Mapper::Add(const PointCloud& cloud_S, const Pose& X_WS) {
   };
 
   std::vector<Entry> incoming;
-  incoming.reserve(result.map.patches().size());
-  for (const MapPatch& patch : result.map.patches()) incoming.push_back(make_entry(patch));
+  incoming.reserve(frame.footholds.size());
+  for (const MapPatch& patch : frame.footholds) incoming.push_back(make_entry(patch));
 
   // The pose check, against the map as it was before the frame.
   std::vector<double> offsets, tolerances;

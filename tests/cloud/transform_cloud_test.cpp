@@ -47,6 +47,7 @@ TEST(TransformCloud, MovesEveryValidPointAndTheViewpoint) {
     const Eigen::Matrix3d R_B = X_BA.R() * cloud.sensor_orientation.toRotationMatrix();
     EXPECT_TRUE(out.sensor_orientation.toRotationMatrix().isApprox(R_B, 1e-12));
     EXPECT_NEAR(out.sensor_orientation.norm(), 1.0, 1e-12);
+    EXPECT_GE(out.sensor_orientation.w(), 0.0);
   }
 }
 

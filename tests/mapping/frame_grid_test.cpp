@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <limits>
 
 namespace foothold::internal {
 namespace {
@@ -37,7 +38,8 @@ TEST(FrameGrid, VisitsExactlyThePointsWithinTheGroundRadius) {
     const Eigen::Vector2d lo = clipped ? Eigen::Vector2d(-1.0, -0.5) : Eigen::Vector2d(-inf, -inf);
     const Eigen::Vector2d hi = clipped ? Eigen::Vector2d(1.5, 1.0) : Eigen::Vector2d(inf, inf);
     const double cell = 0.05 + 0.05 * (trial % 5);
-    const FrameGrid grid(cloud, ground, cell, lo, hi, 1000000);
+    const std::vector<Eigen::Vector3f> taken = SampleGroundPoints(cloud, ground, lo, hi, 1000000);
+    const FrameGrid grid(taken, ground, cell);
     for (int q = 0; q < 20; ++q) {
       const Eigen::Vector2d g(u(rng), u(rng));
       const double r = 0.02 + 0.3 * std::abs(u(rng));
@@ -55,18 +57,21 @@ TEST(FrameGrid, VisitsExactlyThePointsWithinTheGroundRadius) {
   }
 }
 
-TEST(FrameGrid, TakesEverySthPointAndHandlesEmptyClouds) {
+TEST(SampleGroundPoints, TakesEverySthPointAndHandlesEmptyClouds) {
   PointCloud cloud;
   for (int i = 0; i < 100; ++i) cloud.points.emplace_back(0.001f * i, 0.0f, 0.0f);
   cloud.width = 100;
   const GroundFrame ground(Eigen::Vector3d::UnitZ());
   const double inf = std::numeric_limits<double>::infinity();
-  const FrameGrid sub(cloud, ground, 0.1, Eigen::Vector2d(-inf, -inf), Eigen::Vector2d(inf, inf),
-                      10);
-  EXPECT_EQ(sub.size(), 10u);  // every 10th
+  const std::vector<Eigen::Vector3f> sub =
+      SampleGroundPoints(cloud, ground, Eigen::Vector2d(-inf, -inf), Eigen::Vector2d(inf, inf), 10);
+  ASSERT_EQ(sub.size(), 10u);  // every 10th
+  EXPECT_EQ(sub[1], cloud.points[10]);
   PointCloud empty;
-  const FrameGrid none(empty, ground, 0.1, Eigen::Vector2d(-inf, -inf), Eigen::Vector2d(inf, inf),
-                       10);
+  EXPECT_TRUE(
+      SampleGroundPoints(empty, ground, Eigen::Vector2d(-inf, -inf), Eigen::Vector2d(inf, inf), 10)
+          .empty());
+  const FrameGrid none({}, ground, 0.1);
   EXPECT_EQ(none.size(), 0u);
   int visits = 0;
   none.ForEachNear(Eigen::Vector2d::Zero(), 1.0, [&](const Eigen::Vector3f&) { ++visits; });

@@ -12,6 +12,7 @@
 
 #include "foothold/contact/foot_factory.h"
 #include "foothold/geometry/so3.h"
+#include "foothold/mapping/mapper_json.h"
 #include "foothold/scene/primitives.h"
 #include "mapping/mapping_test_util.h"
 
@@ -145,6 +146,59 @@ TEST(Mapper, TheResultDoesNotDependOnTheThreadCount) {
     for (const MapPatch& p : mapper.map().patches()) maps.back().emplace_back(p.p_W, p.score);
   }
   EXPECT_EQ(maps[0], maps[1]);
+}
+
+// Frames analysed out of order (as on several machines) and fused in order give Add's map; an
+// analysis made with other options is refused.
+TEST(Mapper, AnalysedFramesFusedInOrderGiveAddsMap) {
+  const test::WalkFrames walk = test::MakeWalk(WalkOptions{.frames = 4}, 320, 240);
+  std::vector<PointCloud> clouds;
+  for (std::size_t i = 0; i < 4; ++i) {
+    clouds.push_back(test::SensorCloud(walk.scans[i], walk.truth.cameras[i].X_WC));
+  }
+  const MapperOptions options;
+  Mapper added(Sole(), options);
+  for (std::size_t i = 0; i < 4; ++i) added.Add(clouds[i], walk.truth.cameras[i].X_WC);
+  const UpEstimate up = MapperWorldUp(clouds[0], walk.truth.cameras[0].X_WC, options);
+  std::vector<FrameAnalysis> analyses(4);
+  for (std::size_t i = 4; i-- > 0;) {
+    analyses[i] = AnalyzeFrame(clouds[i], walk.truth.cameras[i].X_WC, Sole(), options, up.up_W);
+  }
+  // Each analysis goes through its JSON, as CBOR (what the Dask path sends between machines).
+  Mapper fused(Sole(), options);
+  fused.set_up(up);
+  for (const FrameAnalysis& a : analyses) {
+    const std::vector<std::uint8_t> bytes = nlohmann::json::to_cbor(FrameAnalysisToJson(a));
+    fused.Fuse(FrameAnalysisFromJson(nlohmann::json::from_cbor(bytes)));
+  }
+  ASSERT_EQ(fused.map().patches().size(), added.map().patches().size());
+  for (std::size_t i = 0; i < fused.map().patches().size(); ++i) {
+    EXPECT_EQ(fused.map().patches()[i].p_W, added.map().patches()[i].p_W);
+    EXPECT_EQ(fused.map().patches()[i].extra, added.map().patches()[i].extra);
+  }
+  EXPECT_EQ(fused.up().explanation, added.up().explanation);
+  EXPECT_THROW(fused.set_up(up), std::logic_error);
+  MapperOptions coarse = options;
+  coarse.pipeline.cell_size_m = 0.3;
+  const FrameAnalysis other =
+      AnalyzeFrame(clouds[0], walk.truth.cameras[0].X_WC, Sole(), coarse, up.up_W);
+  EXPECT_THROW(fused.Fuse(other), std::invalid_argument);
+  FrameAnalysis tilted = analyses[0];
+  tilted.up_W = Eigen::Vector3d::UnitX();
+  EXPECT_THROW(fused.Fuse(tilted), std::invalid_argument);
+  EXPECT_THROW(AnalyzeFrame(clouds[0], Pose(), Sole(), options, Eigen::Vector3d::Zero()),
+               std::invalid_argument);
+  nlohmann::json bad = FrameAnalysisToJson(analyses[0]);
+  bad["judge_points"].push_back(1.0);
+  EXPECT_EQ(Message([&] { FrameAnalysisFromJson(bad); }),
+            "FrameAnalysis.judge_points.size() = " + std::to_string(bad["judge_points"].size()) +
+                ": must be a multiple of 3 (x y z ...)");
+  bad.erase("sensor");
+  EXPECT_EQ(Message([&] { FrameAnalysisFromJson(bad); }).find("FrameAnalysis.judge_points"), 0u);
+  nlohmann::json no_sensor = FrameAnalysisToJson(analyses[0]);
+  no_sensor.erase("sensor");
+  EXPECT_EQ(Message([&] { FrameAnalysisFromJson(no_sensor); }),
+            "FrameAnalysis.sensor = (missing): is required");
 }
 
 // A box on the ground, seen, then taken away (and the other way round): the frame that shows the

@@ -53,6 +53,26 @@ def test_the_mapper_gives_the_cli_map(walk):
     assert mapper.up.up_W[2] > math.cos(math.radians(2.0))
 
 
+def test_poses_and_analyses_pickle_exactly(walk):
+    import pickle
+
+    folder, frames = walk
+    pose = foothold.read_tum_trajectory(str(folder / "trajectory.txt"))[2].X_WS
+    back = pickle.loads(pickle.dumps(pose))
+    np.testing.assert_array_equal(back.r, pose.r)
+    np.testing.assert_array_equal(back.R, pose.R)
+    options = foothold.MapperOptions()
+    cloud = foothold.read_cloud(frames[2])
+    up = foothold.mapper_world_up(cloud, pose, options)
+    assert pickle.loads(pickle.dumps(up)).explanation == up.explanation
+    analysis = foothold.analyze_frame(cloud, pose, foothold.parse_foot("rect:0.2x0.1"), options,
+                                      up.up_W)
+    again = pickle.loads(pickle.dumps(analysis))
+    assert again.to_json() == analysis.to_json()
+    assert len(again.footholds) > 10
+    assert again.judge_points_W.shape[1] == 3
+
+
 def test_pose_files_and_transforms(tmp_path):
     path = tmp_path / "frame-000001.pose.txt"
     path.write_text("0 -1 0 1\n1 0 0 2\n0 0 1 3\n0 0 0 1\n")

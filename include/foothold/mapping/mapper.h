@@ -27,15 +27,17 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
-#include <unordered_map>
+#include <vector>
 
 #include <Eigen/Core>
 
 #include "foothold/cloud/point_cloud.h"
 #include "foothold/contact/foot.h"
 #include "foothold/geometry/pose.h"
+#include "foothold/map/map_patch.h"
 #include "foothold/map/patch_map.h"
 #include "foothold/mapping/mapper_options.h"
 #include "foothold/pipeline/gravity.h"
@@ -73,6 +75,41 @@ struct MapUpdate {
   double fusion_s = 0.0;
 };
 
+/// One frame analysed for the map (the pipeline's part of Mapper::Add): what the fusion needs of
+/// it, and nothing of the mapper's state, so frames can be analysed anywhere (threads,
+/// processes, machines: docs/mapping.md) and fused in order, with the same map as Add's.
+struct FrameAnalysis {
+  /// The frame's own map, in W, in its order (one foothold per cell).
+  std::vector<MapPatch> footholds;
+  /// The frame's points the fusion judges map footholds with: every s-th valid point in W
+  /// (s = ceil(valid / max_judge_points)) within the region's box about the sensor.
+  std::vector<Eigen::Vector3f> judge_points_W;
+  /// The sensor position (m, W).
+  Eigen::Vector3d sensor_W = Eigen::Vector3d::Zero();
+  /// The pipeline's noise model for the frame: sigma(p) = floor + quadratic |p - sensor|^2.
+  double noise_floor_m = 0.0;
+  double noise_quadratic_per_m = 0.0;
+  /// The world's up the frame was analysed with, the pipeline's radius and the map's cell size.
+  Eigen::Vector3d up_W = Eigen::Vector3d::UnitZ();
+  double radius_m = 0.0;
+  double cell_size_m = 0.0;
+  std::size_t seeds = 0;
+  PipelineTimings pipeline_timings;
+  double transform_s = 0.0;
+};
+
+/// The world's up for a map whose first frame is cloud_S at X_WS (see the file comment): the
+/// options' up_W when given, else EstimateUp on the frame in S carried into W.
+/// @throws std::invalid_argument if the cloud breaks ValidatePointCloud.
+UpEstimate MapperWorldUp(const PointCloud& cloud_S, const Pose& X_WS, const MapperOptions& options);
+
+/// The pipeline's part of Mapper::Add for one frame, with the world's up `up_W` (MapperWorldUp
+/// of the first frame).
+/// @throws std::invalid_argument if the options are invalid, up_W is not finite and nonzero, or
+///     the cloud breaks ValidatePointCloud.
+FrameAnalysis AnalyzeFrame(const PointCloud& cloud_S, const Pose& X_WS, const Foot& foot,
+                           const MapperOptions& options, const Eigen::Vector3d& up_W);
+
 class Mapper {
  public:
   /// `foot` is copied (by its text form). @throws std::invalid_argument as options.Validate().
@@ -87,6 +124,18 @@ class Mapper {
   /// S), X_WS the pose of S in the world.
   /// @throws std::invalid_argument if the cloud breaks ValidatePointCloud.
   MapUpdate Add(const PointCloud& cloud_S, const Pose& X_WS);
+
+  /// The fusion's part of Add, on a frame analysed elsewhere: Add(cloud, X) is
+  /// Fuse(AnalyzeFrame(cloud, X, foot(), options(), up)) with up = MapperWorldUp of the first
+  /// frame. The first fused frame sets the map's up from analysis.up_W (its UpEstimate is kGiven
+  /// unless set_up() gave the estimate).
+  /// @throws std::invalid_argument if the analysis's up, radius or cell size differ from the
+  ///     map's (a frame analysed with other options), or its cell size is not > 0.
+  MapUpdate Fuse(const FrameAnalysis& analysis);
+
+  /// Sets how the map's up was found (before the first frame; Add does it itself).
+  /// @throws std::logic_error after the first frame.
+  void set_up(const UpEstimate& up);
 
   /// The map now: the footholds in the order of the cells' first filling, each with "frame"
   /// (the index of the frame its observation came from) and "observations" (how many frames
@@ -114,6 +163,7 @@ class Mapper {
   MapperOptions options_;
   std::size_t frames_ = 0;
   UpEstimate up_;
+  bool up_set_ = false;
   double cell_size_m_ = 0.0;
   double radius_m_ = 0.0;
   Eigen::Vector3d sensor_W_ = Eigen::Vector3d::Zero();

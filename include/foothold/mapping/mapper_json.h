@@ -21,4 +21,13 @@ nlohmann::json MapperMapFileJson(const Mapper& mapper);
 ///  "fusion_ms"}.
 nlohmann::json MapUpdateToJson(const MapUpdate& update);
 
+/// A frame's analysis (mapper.h) as JSON, to send it where the fusion runs (the Dask path of
+/// docs/mapping.md pickles it as CBOR): {"footholds": [map entries], "judge_points": [x, y, z,
+/// ...] (float values), "sensor": [..], "noise_floor", "noise_quadratic", "up": [..], "radius",
+/// "cell_size", "seeds", "transform_s", "pipeline_s"}. Numbers are written to round-trip, so
+/// FrameAnalysisFromJson gives the analysis back exactly (the timings but the total are not kept).
+nlohmann::json FrameAnalysisToJson(const FrameAnalysis& analysis);
+/// @throws std::invalid_argument naming the field for bad content.
+FrameAnalysis FrameAnalysisFromJson(const nlohmann::json& json);
+
 }  // namespace foothold

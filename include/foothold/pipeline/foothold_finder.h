@@ -48,6 +48,9 @@ class FootholdFinder {
   const NeighborhoodIndex& index() const { return index_; }
   /// The sensor's depth noise (m, one sigma) at p_W: floor + quadratic rho^2, rho the range.
   double NoiseSigma(const Eigen::Vector3d& p_W) const;
+  /// The noise model's two terms (m and 1/m): the options' or the cloud kind's defaults.
+  double noise_floor_m() const { return noise_floor_m_; }
+  double noise_quadratic_per_m() const { return noise_quadratic_per_m_; }
 
   /// Stage 3 at seed_W (m, W; any point, usually a cloud point): the fit of the cloud points
   /// within radius_m of it, with the tests following the sensor's noise there. The result's
