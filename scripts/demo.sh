@@ -40,4 +40,10 @@ echo "== the stable footholds against the scene's truth: truly safe? how much se
 echo "== a footstep plan across the scene for the default robot (docs/planner.md)"
 "$cli" plan "$out/scene.pcd" --start 0.55,-0.25,0 --start-z 0 --goal 2.2,-0.1 \
   --out "$out/plan.json" --view "$out/plan.html" --png "$out/plan.png"
-echo "wrote $out/map.json, $out/map.html (open it in a browser), $out/map.png and $out/plan.{json,html,png}"
+echo "== a walk: 12 frames of a camera carried across the scene, fused into one map (docs/mapping.md)"
+"$cli" scene --walk 12 --out "$out/walk" >/dev/null
+"$cli" map "$out"/walk/frame-*.pcd --foot rect:0.20x0.10 --poses "$out/walk/trajectory.txt" \
+  --quiet --out "$out/walk_map.json" --png "$out/walk_map.png"
+"$cli" evaluate "$out/walk_map.json" --truth "$out/walk/truth.json"
+echo "wrote $out/map.json, $out/map.html (open it in a browser), $out/map.png,"
+echo "      $out/plan.{json,html,png} and $out/walk_map.{json,png}"
