@@ -21,7 +21,9 @@
 // Up: the pipeline options' up_W when given (W's up). Otherwise EstimateUp on the first frame in
 // its own sensor frame (where its camera-frame rules apply), carried into W by that frame's
 // rotation, and kept for every later frame: one ground plane for the whole map.
-// The result depends only on the frames, their poses and the options (not on the thread count).
+// The result depends only on the frames, their poses and the options (not on the thread count,
+// nor on where AnalyzeFrame ran). A Mapper is not safe to use from two threads at once (map()
+// fills a cache); AnalyzeFrame is, on any number of frames in parallel.
 #pragma once
 
 #include <cstddef>
