@@ -28,7 +28,8 @@ echo "== fuzz (libFuzzer + ASan + UBSan + LeakSanitizer, 30 s per target: script
 
 echo "== build (ThreadSanitizer: only the tests in *_threads_test.cpp)"
 "$root/scripts/build.sh" "$root/build-tsan" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DFOOTHOLD_SANITIZE=thread -DFOOTHOLD_BUILD_BENCHMARKS=OFF -DFOOTHOLD_BUILD_CLI=OFF
+  -DFOOTHOLD_SANITIZE=thread -DFOOTHOLD_BUILD_BENCHMARKS=OFF -DFOOTHOLD_BUILD_CLI=OFF \
+  -DFOOTHOLD_BUILD_VIEWER=OFF
 echo "== tests (ThreadSanitizer)"
 TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
   ctest --test-dir "$root/build-tsan" --output-on-failure --parallel "$jobs"

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
+#include <unordered_map>
+#include <vector>
 
 #include "foothold/common/error.h"
 #include "geometry/hull_contains_origin.h"
@@ -125,6 +128,25 @@ GroundCoverage CoverGround(const DepthCamera& camera, const SimulatedScan& scan,
     const double reach = sole.half_extents_m.norm() + options.coverage_distance_m;
     safe.push_back({sole.X_WS.R().transpose(), sole.X_WS.t(), sole.half_extents_m, reach * reach});
   }
+  // The soles bucketed over world (x, y) in squares of the largest reach: each sole goes into
+  // every square its reach disc meets, so a pixel's own square lists every sole within reach of it
+  // (a 3-D distance bounds the horizontal one).
+  double cell_m = 0.0;
+  for (const Rectangle& r : safe) cell_m = std::max(cell_m, std::sqrt(r.reach2));
+  const auto square = [&](double v) { return static_cast<std::int64_t>(std::floor(v / cell_m)); };
+  const auto key = [](std::int64_t ix, std::int64_t iy) {
+    return ix * (std::int64_t{1} << 32) + iy;
+  };
+  std::unordered_map<std::int64_t, std::vector<std::size_t>> buckets;
+  for (std::size_t k = 0; k < safe.size(); ++k) {
+    const double reach = std::sqrt(safe[k].reach2);
+    const Eigen::Vector3d& t = safe[k].t_W;
+    for (std::int64_t ix = square(t.x() - reach); ix <= square(t.x() + reach); ++ix) {
+      for (std::int64_t iy = square(t.y() - reach); iy <= square(t.y() + reach); ++iy) {
+        buckets[key(ix, iy)].push_back(k);
+      }
+    }
+  }
   GroundCoverage out;
   out.pixels.assign(pixels, 0);
   const double cos_max_slope = std::cos(options.max_slope_deg * M_PI / 180.0);
@@ -146,7 +168,11 @@ GroundCoverage CoverGround(const DepthCamera& camera, const SimulatedScan& scan,
     out.seen_m2 += area;
     ++out.seen_pixels;
     out.pixels[i] = 1;
-    for (const Rectangle& r : safe) {
+    if (safe.empty()) continue;
+    const auto bucket = buckets.find(key(square(p_W.x()), square(p_W.y())));
+    if (bucket == buckets.end()) continue;
+    for (const std::size_t k : bucket->second) {
+      const Rectangle& r = safe[k];
       const Eigen::Vector3d d_W = p_W - r.t_W;
       if (d_W.squaredNorm() > r.reach2) continue;
       const Eigen::Vector3d q_S = r.R_SW * d_W;

@@ -71,11 +71,17 @@ TEST(MapperReal, SevenScenesKitchenMapsFloorAndCounterOnce) {
   // Frame 163 holds 38 saturated pixels (65535): they are no points (65.5 m away otherwise).
   EXPECT_LT(ValidBounds(clouds[13]).max().z(), 5.0f);
 
-  Mapper mapper(*foot, MapperOptions{});
-  std::size_t suspects = 0;
+  // Each frame analysed once (with the first frame's up); the map fuses them all, and each
+  // frame alone is a map of its own.
+  const UpEstimate world_up = MapperWorldUp(clouds[0], poses[0], MapperOptions{});
+  std::vector<FrameAnalysis> analyses;
   for (std::size_t i = 0; i < clouds.size(); ++i) {
-    suspects += mapper.Add(clouds[i], poses[i]).pose_suspect;
+    analyses.push_back(AnalyzeFrame(clouds[i], poses[i], *foot, MapperOptions{}, world_up.up_W));
   }
+  Mapper mapper(*foot, MapperOptions{});
+  mapper.set_up(world_up);
+  std::size_t suspects = 0;
+  for (const FrameAnalysis& a : analyses) suspects += mapper.Fuse(a).pose_suspect;
   const PatchMap& map = mapper.map();
   const Eigen::Vector3d up = mapper.up().up_W;
   // SOURCES.md: the floor's up normal (0.039, -0.883, -0.467) in the world, offset 1.597 m.
@@ -83,11 +89,9 @@ TEST(MapperReal, SevenScenesKitchenMapsFloorAndCounterOnce) {
   const double floor_m = -1.597 / Eigen::Vector3d(0.039, -0.883, -0.467).norm();
   const auto [floor, counter] = Levels(map, up, floor_m);
   std::size_t best_floor = 0, best_counter = 0;
-  for (std::size_t i = 0; i < clouds.size(); ++i) {
-    MapperOptions o;
-    o.pipeline.up_W = up;
-    Mapper single(*foot, o);
-    single.Add(clouds[i], poses[i]);
+  for (const FrameAnalysis& a : analyses) {
+    Mapper single(*foot, MapperOptions{});
+    single.Fuse(a);
     const auto [f, c] = Levels(single.map(), up, floor_m);
     best_floor = std::max(best_floor, f.stable);
     best_counter = std::max(best_counter, c.stable);

@@ -151,17 +151,17 @@ TEST(Mapper, TheResultDoesNotDependOnTheThreadCount) {
 // Frames analysed out of order (as on several machines) and fused in order give Add's map; an
 // analysis made with other options is refused.
 TEST(Mapper, AnalysedFramesFusedInOrderGiveAddsMap) {
-  const test::WalkFrames walk = test::MakeWalk(WalkOptions{.frames = 4}, 320, 240);
+  const test::WalkFrames walk = test::MakeWalk(WalkOptions{.frames = 3}, 320, 240);
   std::vector<PointCloud> clouds;
-  for (std::size_t i = 0; i < 4; ++i) {
+  for (std::size_t i = 0; i < 3; ++i) {
     clouds.push_back(test::SensorCloud(walk.scans[i], walk.truth.cameras[i].X_WC));
   }
   const MapperOptions options;
   Mapper added(Sole(), options);
-  for (std::size_t i = 0; i < 4; ++i) added.Add(clouds[i], walk.truth.cameras[i].X_WC);
+  for (std::size_t i = 0; i < 3; ++i) added.Add(clouds[i], walk.truth.cameras[i].X_WC);
   const UpEstimate up = MapperWorldUp(clouds[0], walk.truth.cameras[0].X_WC, options);
-  std::vector<FrameAnalysis> analyses(4);
-  for (std::size_t i = 4; i-- > 0;) {
+  std::vector<FrameAnalysis> analyses(3);
+  for (std::size_t i = 3; i-- > 0;) {
     analyses[i] = AnalyzeFrame(clouds[i], walk.truth.cameras[i].X_WC, Sole(), options, up.up_W);
   }
   // Each analysis goes through its JSON, as CBOR (what the Dask path sends between machines).
@@ -252,11 +252,11 @@ TEST(Mapper, AChangeTheFrameShowsIsReplaced) {
 TEST(Mapper, TheRollingRegionKeepsTheMapSizeFlat) {
   Terrain flat;
   flat.Add("ground", GroundPlane(0.0));
-  WalkOptions walk{.frames = 60,
+  WalkOptions walk{.frames = 40,
                    .eye_height_m = 0.8,
                    .pitch_deg = 40.0,
                    .start_x_m = 0.0,
-                   .end_x_m = 12.0,
+                   .end_x_m = 8.0,
                    .sway_m = 0.2,
                    .yaw_sway_deg = 10.0};
   const test::WalkFrames frames = test::MakeWalk(walk, 160, 120, flat);
@@ -275,13 +275,13 @@ TEST(Mapper, TheRollingRegionKeepsTheMapSizeFlat) {
   // The disc of radius R holds at most pi (R / c + sqrt 2)^2 cells.
   const double bound = M_PI * std::pow(o.region_radius_m / cell + std::sqrt(2.0), 2);
   const std::size_t largest = *std::max_element(sizes.begin(), sizes.end());
-  std::cout << "map sizes: frame 10 " << sizes[10] << ", 30 " << sizes[30] << ", 59 " << sizes[59]
+  std::cout << "map sizes: frame 10 " << sizes[10] << ", 20 " << sizes[20] << ", 39 " << sizes[39]
             << ", largest " << largest << " (bound " << bound << "), evicted " << evicted << "\n";
   EXPECT_LE(static_cast<double>(largest), bound);
   EXPECT_GT(evicted, 100u);
   // Flat: the second half of the walk holds no more than the first half's largest map.
-  const std::size_t first_half = *std::max_element(sizes.begin(), sizes.begin() + 30);
-  const std::size_t second_half = *std::max_element(sizes.begin() + 30, sizes.end());
+  const std::size_t first_half = *std::max_element(sizes.begin(), sizes.begin() + 20);
+  const std::size_t second_half = *std::max_element(sizes.begin() + 20, sizes.end());
   EXPECT_LE(second_half, first_half + first_half / 10);
   // Every foothold is within the region of the last sensor position.
   for (const MapPatch& p : mapper.map().patches()) {

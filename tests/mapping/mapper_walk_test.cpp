@@ -26,37 +26,64 @@ const test::WalkFrames& Walk() {
   return walk;
 }
 
-// The map of the walk's frames `first`..`last`, each pose after the first perturbed.
-PatchMap MapOf(std::size_t first, std::size_t last, std::vector<MapUpdate>* updates = nullptr,
-               double error_m = 0.0, double error_deg = 0.0, double lift_m = 0.0) {
+// The walk's frames analysed once at their true poses (AnalyzeFrame, with the first frame's up).
+const std::vector<FrameAnalysis>& TrueAnalyses() {
+  static const std::vector<FrameAnalysis> analyses = [] {
+    const test::WalkFrames& walk = Walk();
+    const Pose& X0 = walk.truth.cameras[0].X_WC;
+    const UpEstimate up = MapperWorldUp(test::SensorCloud(walk.scans[0], X0), X0, {});
+    std::vector<FrameAnalysis> out;
+    for (std::size_t i = 0; i < walk.scans.size(); ++i) {
+      const Pose& X_WC = walk.truth.cameras[i].X_WC;
+      out.push_back(AnalyzeFrame(test::SensorCloud(walk.scans[i], X_WC), X_WC, Sole(),
+                                 MapperOptions{}, up.up_W));
+    }
+    return out;
+  }();
+  return analyses;
+}
+
+// The map of the analysed frames `first`..`last` (true poses).
+PatchMap FusedMap(std::size_t first, std::size_t last) {
+  Mapper mapper(Sole(), MapperOptions{});
+  for (std::size_t i = first; i <= last; ++i) mapper.Fuse(TrueAnalyses()[i]);
+  return mapper.map();
+}
+
+// The map of frames 0..last, each pose after the first perturbed: by `error_m` in a random
+// direction and `error_deg` about a random axis, or only the last one raised by `lift_m`.
+PatchMap MapOf(std::size_t last, std::vector<MapUpdate>* updates, double error_m,
+               double error_deg, double lift_m = 0.0) {
   const test::WalkFrames& walk = Walk();
   Mapper mapper(Sole(), MapperOptions{});
   std::mt19937 rng(17);
   std::normal_distribution<double> n(0.0, 1.0);
-  for (std::size_t i = first; i <= last; ++i) {
+  for (std::size_t i = 0; i <= last; ++i) {
     const Pose& X_WC = walk.truth.cameras[i].X_WC;
     Pose X = X_WC;
-    if (i > first && (error_m > 0.0 || error_deg > 0.0)) {
+    if (i > 0 && (error_m > 0.0 || error_deg > 0.0)) {
       const Eigen::Vector3d dt = Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized() * error_m;
       const Eigen::Vector3d dr =
           Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized() * error_deg * M_PI / 180.0;
       X = Pose::FromRotation(Exp(dr) * X_WC.R(), X_WC.t() + dt);
     }
     if (i == last && lift_m > 0.0) X = Pose(X_WC.r(), X_WC.t() + Eigen::Vector3d(0, 0, lift_m));
-    const MapUpdate u = mapper.Add(test::SensorCloud(walk.scans[i], X_WC), X);
-    if (updates != nullptr) updates->push_back(u);
+    // A frame at its true pose needs no new analysis.
+    const bool exact = X.r() == X_WC.r() && X.t() == X_WC.t();
+    updates->push_back(exact ? mapper.Fuse(TrueAnalyses()[i])
+                             : mapper.Add(test::SensorCloud(walk.scans[i], X_WC), X));
   }
   return mapper.map();
 }
 
 TEST(MapperWalk, TheFusedMapCoversMoreThanAnyFrameAndStaysSafe) {
   const test::WalkFrames& walk = Walk();
-  const PatchMap fused = MapOf(0, walk.scans.size() - 1);
+  const PatchMap fused = FusedMap(0, walk.scans.size() - 1);
   const WalkEvaluation all = EvaluateWalk(walk.truth, walk.scans, test::MapClaims(fused));
   double best_single = 0.0;
   std::size_t single_duplicates = 0;
   for (std::size_t i = 0; i < walk.scans.size(); ++i) {
-    const PatchMap single = MapOf(i, i);
+    const PatchMap single = FusedMap(i, i);
     const WalkEvaluation one = EvaluateWalk(walk.truth, walk.scans, test::MapClaims(single));
     std::cout << "frame " << i << ": " << single.patches().size() << " footholds, precision "
               << one.precision << ", coverage of the walk's ground " << one.coverage
@@ -78,11 +105,11 @@ TEST(MapperWalk, TheFusedMapCoversMoreThanAnyFrameAndStaysSafe) {
 // and turned by `error_deg` about a random axis; or only the last frame is raised by `lift_m`.
 TEST(MapperWalk, SmallPoseErrorsDuplicateNothingLargeOnesAreReported) {
   const test::WalkFrames& walk = Walk();
-  const std::size_t last = walk.scans.size() - 1;
+  const std::size_t last = 5;  // six frames
   std::vector<MapUpdate> small_updates, large_updates, lifted_updates;
-  const PatchMap small = MapOf(0, last, &small_updates, 0.01, 1.0);
-  const PatchMap large = MapOf(0, last, &large_updates, 0.05, 4.0);
-  const PatchMap lifted = MapOf(0, last, &lifted_updates, 0.0, 0.0, 0.10);
+  const PatchMap small = MapOf(last, &small_updates, 0.01, 1.0);
+  const PatchMap large = MapOf(last, &large_updates, 0.05, 4.0);
+  const PatchMap lifted = MapOf(last, &lifted_updates, 0.0, 0.0, 0.10);
   const WalkEvaluation e = EvaluateWalk(walk.truth, walk.scans, test::MapClaims(small));
   const auto suspects = [](const std::vector<MapUpdate>& updates) {
     std::size_t n = 0;

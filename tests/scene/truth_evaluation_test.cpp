@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <random>
 #include <fstream>
 #include <stdexcept>
 #include <vector>
@@ -12,6 +13,7 @@
 
 #include "foothold/common/error.h"
 #include "foothold/scene/scene_json.h"
+#include "foothold/scene/simulate_scan.h"
 #include "support/test_data.h"
 
 namespace foothold {
@@ -122,6 +124,45 @@ TEST(TruthEvaluation, CoverageCountsSeenGroundNearSafeStableSoles) {
   // the default camera (1 m up, 45 degrees down) is the trapezoid of the view's four corner rays.
   EXPECT_GT(none.seen_ground_m2, 2.0);
   EXPECT_LT(none.seen_ground_m2, 12.0);
+}
+
+// CoverGround buckets the soles; every pixel's verdict equals the test of every sole in turn.
+TEST(CoverGround, MatchesEverySoleInTurnBruteForce) {
+  DepthCamera camera;
+  camera.intrinsics = CameraIntrinsics::Scaled(160, 120);
+  const SimulatedScan scan = SimulateScan(DefaultTerrain(), camera, 3);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int trial = 0; trial < 4; ++trial) {
+    std::vector<SoleClaim> soles;
+    for (int k = 0; k < 10 + 40 * trial; ++k) {
+      const Eigen::Vector3d t(0.3 + 2.2 * u(rng), -1.0 + 2.0 * u(rng), 0.1 * u(rng));
+      const Eigen::Vector3d r(0.2 * (u(rng) - 0.5), 0.2 * (u(rng) - 0.5), 6.0 * u(rng));
+      soles.push_back({Pose(r, t), Eigen::Vector2d(0.05 + 0.1 * u(rng), 0.03 + 0.05 * u(rng)),
+                       true});
+    }
+    TruthEvaluationOptions options;
+    options.coverage_distance_m = 0.02 + 0.1 * u(rng);
+    const GroundCoverage got = CoverGround(camera, scan, soles, options);
+    ASSERT_EQ(got.pixels.size(), scan.status.size());
+    std::size_t covered = 0;
+    for (std::size_t i = 0; i < got.pixels.size(); ++i) {
+      if (got.pixels[i] == 0) continue;
+      const Eigen::Vector3d p_W = scan.true_point_W[i].cast<double>();
+      bool near = false;
+      for (const SoleClaim& sole : soles) {
+        const Eigen::Vector3d q_S = sole.X_WS.ToLocal(p_W);
+        const double dx = std::max(std::abs(q_S.x()) - sole.half_extents_m.x(), 0.0);
+        const double dy = std::max(std::abs(q_S.y()) - sole.half_extents_m.y(), 0.0);
+        near = near || dx * dx + dy * dy + q_S.z() * q_S.z() <=
+                           options.coverage_distance_m * options.coverage_distance_m;
+      }
+      ASSERT_EQ(got.pixels[i] == 2, near) << "trial " << trial << " pixel " << i;
+      covered += near;
+    }
+    EXPECT_EQ(got.covered_pixels, covered);
+    EXPECT_GT(covered, 0u);
+  }
 }
 
 TEST(TruthEvaluation, BadInputsFailCleanly) {
