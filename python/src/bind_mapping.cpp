@@ -133,8 +133,8 @@ void BindMapping(py::module_& m) {
       "else found on the frame in its sensor frame and carried into W.");
   m.def(
       "analyze_frame",
-      [](const py::object& cloud, const Pose& X_WS, const Foot& foot,
-         const MapperOptions& options, const Eigen::Vector3d& up_W) {
+      [](const py::object& cloud, const Pose& X_WS, const Foot& foot, const MapperOptions& options,
+         const Eigen::Vector3d& up_W) {
         PointCloud storage;
         const PointCloud& points = CloudArgument(cloud, "cloud_S", &storage);
         py::gil_scoped_release release;

@@ -57,9 +57,9 @@ double Number(const nlohmann::json& json, const char* key) {
 
 Eigen::Vector3d Vector(const nlohmann::json& json, const char* key) {
   const nlohmann::json& v = Field(json, key);
-  RequireValue(v.is_array() && v.size() == 3 && v[0].is_number() && v[1].is_number() &&
-                   v[2].is_number(),
-               std::string("FrameAnalysis.") + key, v.dump(), "must be 3 numbers");
+  RequireValue(
+      v.is_array() && v.size() == 3 && v[0].is_number() && v[1].is_number() && v[2].is_number(),
+      std::string("FrameAnalysis.") + key, v.dump(), "must be 3 numbers");
   return {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()};
 }
 
@@ -70,7 +70,8 @@ nlohmann::json FrameAnalysisToJson(const FrameAnalysis& a) {
   for (const MapPatch& p : a.footholds) footholds.push_back(MapPatchToJson(p));
   std::vector<float> points;
   points.reserve(3 * a.judge_points_W.size());
-  for (const Eigen::Vector3f& p : a.judge_points_W) points.insert(points.end(), {p.x(), p.y(), p.z()});
+  for (const Eigen::Vector3f& p : a.judge_points_W)
+    points.insert(points.end(), {p.x(), p.y(), p.z()});
   return {{"footholds", footholds},
           {"judge_points", points},
           {"sensor", {a.sensor_W.x(), a.sensor_W.y(), a.sensor_W.z()}},

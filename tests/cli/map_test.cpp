@@ -6,8 +6,8 @@
 #include <sstream>
 #include <string>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
 #include "foothold/io/cloud_io.h"
@@ -37,7 +37,8 @@ class MapCli : public ::testing::Test {
   static std::string Path(const std::string& name) { return "'" + (*dir_ / name).string() + "'"; }
   static std::string Frames() {
     std::string frames;
-    for (int i = 0; i < 4; ++i) frames += Path("walk/frame-00000" + std::to_string(i) + ".pcd") + " ";
+    for (int i = 0; i < 4; ++i)
+      frames += Path("walk/frame-00000" + std::to_string(i) + ".pcd") + " ";
     return frames;
   }
   static nlohmann::json Json(const std::string& name) {
@@ -54,10 +55,9 @@ TEST_F(MapCli, MapsAWalkThatEvaluateJudgesAndPlanUses) {
   // The frames are in the sensor frame: z forward, no viewpoint.
   const PointCloud frame = ReadCloud(*dir_ / "walk/frame-000000.pcd");
   EXPECT_GT(ValidBounds(frame).min().z(), 0.3f);
-  const test::CommandResult r =
-      Cli("map " + Frames() + "--foot rect:0.2x0.1 --poses " + Path("walk/trajectory.txt") +
-          " --out " + Path("map.json") + " --png " + Path("map.png") + " --view " +
-          Path("map.html"));
+  const test::CommandResult r = Cli("map " + Frames() + "--foot rect:0.2x0.1 --poses " +
+                                    Path("walk/trajectory.txt") + " --out " + Path("map.json") +
+                                    " --png " + Path("map.png") + " --view " + Path("map.html"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("map: 4/4"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("world up"), std::string::npos) << r.err;
@@ -126,15 +126,15 @@ TEST_F(MapCli, PosesFromMatrixFilesAndViewpointsGiveTheSameMap) {
     ++i;
   }
   ASSERT_EQ(i, 4);
-  const test::CommandResult m =
-      Cli("map " + frames_m + "--foot rect:0.2x0.1 --up 0,0,1 --quiet --out " +
-          Path("matrices.json"));
+  const test::CommandResult m = Cli(
+      "map " + frames_m + "--foot rect:0.2x0.1 --up 0,0,1 --quiet --out " + Path("matrices.json"));
   ASSERT_EQ(m.exit_code, 0) << m.err;
   const test::CommandResult v =
       Cli("map " + frames_r + "--foot rect:0.2x0.1 --up 0,0,1 --quiet --out " +
           Path("registered.json"));
   ASSERT_EQ(v.exit_code, 0) << v.err;
-  const nlohmann::json a = Json("traj.json"), b = Json("matrices.json"), c = Json("registered.json");
+  const nlohmann::json a = Json("traj.json"), b = Json("matrices.json"),
+                       c = Json("registered.json");
   EXPECT_EQ(a["patches"].size(), b["patches"].size());
   // The registered clouds were rounded to float in W, so their map is close, not identical.
   const double n = static_cast<double>(a["patches"].size());

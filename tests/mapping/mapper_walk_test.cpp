@@ -52,8 +52,8 @@ PatchMap FusedMap(std::size_t first, std::size_t last) {
 
 // The map of frames 0..last, each pose after the first perturbed: by `error_m` in a random
 // direction and `error_deg` about a random axis, or only the last one raised by `lift_m`.
-PatchMap MapOf(std::size_t last, std::vector<MapUpdate>* updates, double error_m,
-               double error_deg, double lift_m = 0.0) {
+PatchMap MapOf(std::size_t last, std::vector<MapUpdate>* updates, double error_m, double error_deg,
+               double lift_m = 0.0) {
   const test::WalkFrames& walk = Walk();
   Mapper mapper(Sole(), MapperOptions{});
   std::mt19937 rng(17);

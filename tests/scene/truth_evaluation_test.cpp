@@ -4,8 +4,8 @@
 
 #include <cmath>
 #include <filesystem>
-#include <random>
 #include <fstream>
+#include <random>
 #include <stdexcept>
 #include <vector>
 
@@ -138,8 +138,8 @@ TEST(CoverGround, MatchesEverySoleInTurnBruteForce) {
     for (int k = 0; k < 10 + 40 * trial; ++k) {
       const Eigen::Vector3d t(0.3 + 2.2 * u(rng), -1.0 + 2.0 * u(rng), 0.1 * u(rng));
       const Eigen::Vector3d r(0.2 * (u(rng) - 0.5), 0.2 * (u(rng) - 0.5), 6.0 * u(rng));
-      soles.push_back({Pose(r, t), Eigen::Vector2d(0.05 + 0.1 * u(rng), 0.03 + 0.05 * u(rng)),
-                       true});
+      soles.push_back(
+          {Pose(r, t), Eigen::Vector2d(0.05 + 0.1 * u(rng), 0.03 + 0.05 * u(rng)), true});
     }
     TruthEvaluationOptions options;
     options.coverage_distance_m = 0.02 + 0.1 * u(rng);

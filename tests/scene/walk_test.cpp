@@ -26,8 +26,8 @@ TEST(WalkCameraPoses, FollowThePathAtEyeHeightLookingDown) {
     EXPECT_NEAR(std::abs(std::atan2(z_C.y(), z_C.x())) * 180.0 / M_PI, 0.0,
                 walk.yaw_sway_deg + 1e-9);
   }
-  EXPECT_NEAR(std::atan2(poses[0].R()(1, 2), poses[0].R()(0, 2)) * 180.0 / M_PI,
-              walk.yaw_sway_deg, 1e-9);
+  EXPECT_NEAR(std::atan2(poses[0].R()(1, 2), poses[0].R()(0, 2)) * 180.0 / M_PI, walk.yaw_sway_deg,
+              1e-9);
   const std::vector<Pose> one = WalkCameraPoses(WalkOptions{.frames = 1});
   ASSERT_EQ(one.size(), 1u);
   EXPECT_EQ(one[0].t(), poses[0].t());
@@ -45,7 +45,8 @@ TEST(WalkOptions, EveryRuleFailsWithItsName) {
     return std::string("(no throw)");
   };
   EXPECT_EQ(message(WalkOptions{.frames = 0}), "frames = 0: must be >= 1");
-  EXPECT_EQ(message(WalkOptions{.eye_height_m = 0}), "eye_height_m = 0: must be finite and > 0 (m)");
+  EXPECT_EQ(message(WalkOptions{.eye_height_m = 0}),
+            "eye_height_m = 0: must be finite and > 0 (m)");
   EXPECT_EQ(message(WalkOptions{.pitch_deg = 0}), "pitch_deg = 0: must be in (0, 90] (degrees)");
   EXPECT_EQ(message(WalkOptions{.start_x_m = INFINITY}), "start_x_m = inf: must be finite (m)");
   EXPECT_EQ(message(WalkOptions{.yaw_sway_deg = 90}),
