@@ -203,7 +203,14 @@ void RegisterMap(CLI::App& app) {
   cmd->add_option("--region", args->region,
                   "Keep the footholds within this ground distance (m) of the latest sensor "
                   "position (default 5; inf keeps all)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Validator(
+          [](const std::string& text) {
+            double value = 0.0;
+            return CLI::detail::lexical_cast(text, value) && value > 0.0
+                       ? std::string()
+                       : "must be a length > 0 (m) or inf, not " + text;
+          },
+          "POSITIVE OR INF"));
   args->seed_count_option =
       cmd->add_option("--seeds", args->seed_count, "Seeds a frame (default 300)");
   cmd->add_option("--config", args->config,

@@ -177,6 +177,14 @@ TEST_F(MapCli, MissingPosesAndBadFilesAreReported) {
             2);
   const test::CommandResult region = Cli("map " + Frames() + "--foot rect:0.2x0.1 --region 0");
   EXPECT_EQ(region.exit_code, 2);
+  EXPECT_NE(region.err.find("--region: must be a length > 0 (m) or inf, not 0"), std::string::npos)
+      << region.err;
+  // inf keeps every foothold: the map file says the region is unbounded.
+  const test::CommandResult unbounded =
+      Cli("map " + Frames() + "--foot rect:0.2x0.1 --region inf --quiet --poses " +
+          Path("walk/trajectory.txt") + " --out " + Path("unbounded.json"));
+  ASSERT_EQ(unbounded.exit_code, 0) << unbounded.err;
+  EXPECT_TRUE(Json("unbounded.json")["region_radius"].is_null());
 }
 
 }  // namespace
