@@ -128,11 +128,16 @@ void RunEvaluate(const EvaluateArgs& args) {
   std::printf("  precision (truly safe / stable)   %.3f\n", e.precision);
   std::printf(
       "  coverage of the seen ground       %.3f (%.2f of %.2f m^2 within %.2f m of a safe "
-      "stable sole; %.3f of its pixels)\n",
-      e.coverage, e.covered_ground_m2, e.seen_ground_m2, options.coverage_distance_m,
-      e.seen_ground_pixels == 0
-          ? 0.0
-          : static_cast<double>(e.covered_ground_pixels) / e.seen_ground_pixels);
+      "stable sole",
+      e.coverage, e.covered_ground_m2, e.seen_ground_m2, options.coverage_distance_m);
+  // A walk's seen ground is a union over frames, counted in ground squares, not pixels.
+  if (frame_coverage.is_null()) {
+    std::printf("; %.3f of its pixels",
+                e.seen_ground_pixels == 0
+                    ? 0.0
+                    : static_cast<double>(e.covered_ground_pixels) / e.seen_ground_pixels);
+  }
+  std::printf(")\n");
   if (!frame_coverage.is_null()) {
     std::printf("  (a walk: the ground any of its %zu frames saw; each frame's own ground:",
                 frame_coverage.size());
