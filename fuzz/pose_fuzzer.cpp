@@ -2,11 +2,10 @@
 // trajectory and as a 4x4 pose matrix. Each must read it or throw foothold::ParseError whose
 // message starts with the source name. What it reads must be a rigid pose (R orthonormal to
 // 1e-12 with det +1, finite t), and a trajectory written back with round-trip digits must read
-// back to the same times and translations and to rotations within 1e-12.
+// back (TumTrajectoryLine) to the same times and translations and to rotations within 1e-12.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -28,14 +27,6 @@ void CheckRigid(const foothold::Pose& X) {
   Check(X.t().allFinite());
 }
 
-std::string Line(const foothold::StampedPose& p) {
-  const Eigen::Quaterniond q(p.X_WS.R());
-  char text[512];
-  std::snprintf(text, sizeof(text), "%.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", p.time_s,
-                p.X_WS.t().x(), p.X_WS.t().y(), p.X_WS.t().z(), q.x(), q.y(), q.z(), q.w());
-  return text;
-}
-
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -47,7 +38,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (const foothold::StampedPose& p : poses) {
       Check(std::isfinite(p.time_s));
       CheckRigid(p.X_WS);
-      written += Line(p);
+      written += foothold::TumTrajectoryLine(p);
     }
     const std::vector<foothold::StampedPose> back =
         foothold::ParseTumTrajectory(written, "fuzz-round-trip.txt");

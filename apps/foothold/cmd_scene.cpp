@@ -15,6 +15,7 @@
 #include "commands.h"
 #include "foothold/cloud/transform_cloud.h"
 #include "foothold/io/cloud_io.h"
+#include "foothold/io/pose_file.h"
 #include "foothold/scene/scene_json.h"
 #include "foothold/scene/simulate_scan.h"
 #include "foothold/scene/walk.h"
@@ -32,15 +33,6 @@ struct SceneOptions {
   std::size_t walk = 0;
   double eye_height = WalkOptions{}.eye_height_m;
 };
-
-// One TUM trajectory line: time, then t_WC and R_WC's quaternion (x y z w), round-trip digits.
-std::string TumLine(double time_s, const Pose& X_WC) {
-  const Eigen::Quaterniond q(X_WC.R());
-  char line[512];
-  std::snprintf(line, sizeof(line), "%.6f %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", time_s,
-                X_WC.t().x(), X_WC.t().y(), X_WC.t().z(), q.x(), q.y(), q.z(), q.w());
-  return line;
-}
 
 void RunWalk(const SceneOptions& options) {
   WalkOptions walk;
@@ -64,7 +56,7 @@ void RunWalk(const SceneOptions& options) {
     char name[32];
     std::snprintf(name, sizeof(name), "frame-%06zu.pcd", i);
     WriteCloud(cloud_C, dir / name);
-    trajectory += TumLine(0.1 * static_cast<double>(i), poses[i]);
+    trajectory += TumTrajectoryLine({0.1 * static_cast<double>(i), poses[i]});
     truth.cameras.push_back(camera);
     truth.seeds.push_back(seed);
   }

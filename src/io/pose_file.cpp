@@ -86,6 +86,17 @@ std::vector<StampedPose> ParseTumTrajectory(std::string_view text, std::string_v
   return poses;
 }
 
+std::string TumTrajectoryLine(const StampedPose& pose) {
+  Eigen::Quaterniond q(pose.X_WS.R());
+  if (q.w() < 0.0) q.coeffs() = -q.coeffs();
+  std::string line;
+  for (const double v : {pose.time_s, pose.X_WS.t().x(), pose.X_WS.t().y(), pose.X_WS.t().z(),
+                         q.x(), q.y(), q.z(), q.w()}) {
+    line += (line.empty() ? "" : " ") + internal::ToText(v);
+  }
+  return line + "\n";
+}
+
 std::vector<StampedPose> ReadTumTrajectory(const std::filesystem::path& path) {
   return ParseTumTrajectory(internal::ReadFileText(path), path.string());
 }

@@ -13,11 +13,6 @@ namespace {
 
 constexpr double kRadPerDeg = M_PI / 180.0;
 
-[[noreturn]] void Invalid(const std::string& field, const std::string& value,
-                          const std::string& rule) {
-  throw std::invalid_argument(field + " = " + value + ": " + rule);
-}
-
 }  // namespace
 
 void WalkOptions::Validate() const {
@@ -72,28 +67,29 @@ nlohmann::json WalkTruthToJson(const WalkTruth& truth) {
 }
 
 WalkTruth WalkTruthFromJson(const nlohmann::json& json) {
-  if (!json.is_object()) Invalid("walk truth", json.dump(), "must be an object");
+  if (!json.is_object()) ThrowInvalid("walk truth", json.dump(), "must be an object");
   const auto field = [&](const char* key) -> const nlohmann::json& {
     const auto it = json.find(key);
-    if (it == json.end()) Invalid(key, "(missing)", "is required");
+    if (it == json.end()) ThrowInvalid(key, "(missing)", "is required");
     return *it;
   };
   WalkTruth truth;
   truth.terrain = TerrainFromJson(field("primitives"), "primitives");
   const nlohmann::json& frames = field("frames");
   if (!frames.is_array() || frames.empty()) {
-    Invalid("frames", frames.dump().substr(0, 40), "must be a non-empty array");
+    ThrowInvalid("frames", frames.dump().substr(0, 40), "must be a non-empty array");
   }
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const std::string at = "frames[" + std::to_string(i) + "]";
     const nlohmann::json& frame = frames[i];
     if (!frame.is_object() || !frame.contains("camera") || !frame.contains("seed")) {
-      Invalid(at, frame.dump().substr(0, 40), "must be an object with \"camera\" and \"seed\"");
+      ThrowInvalid(at, frame.dump().substr(0, 40),
+                   "must be an object with \"camera\" and \"seed\"");
     }
     truth.cameras.push_back(DepthCameraFromJson(frame["camera"], at + ".camera"));
     const nlohmann::json& seed = frame["seed"];
     if (!seed.is_number_unsigned())
-      Invalid(at + ".seed", seed.dump(), "must be a whole number >= 0");
+      ThrowInvalid(at + ".seed", seed.dump(), "must be a whole number >= 0");
     truth.seeds.push_back(seed.get<std::uint64_t>());
   }
   return truth;

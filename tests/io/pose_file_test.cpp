@@ -14,18 +14,12 @@
 #include "foothold/common/error.h"
 #include "foothold/geometry/so3.h"
 #include "support/test_data.h"
+#include "support/thrown_message.h"
 
 namespace foothold {
 namespace {
 
-std::string Message(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "(no throw)";
-}
+using test::ThrownMessage;
 
 TEST(ParseTumTrajectory, ReadsPosesSkippingCommentsAndBlankLines) {
   const std::string text =
@@ -46,17 +40,36 @@ TEST(ParseTumTrajectory, ReadsPosesSkippingCommentsAndBlankLines) {
 }
 
 TEST(ParseTumTrajectory, RejectsBadLinesNamingFileAndLine) {
-  EXPECT_EQ(Message([] { ParseTumTrajectory("# only\n1 2 3 4 5 6 7\n", "t.txt"); }),
+  EXPECT_EQ(ThrownMessage([] { ParseTumTrajectory("# only\n1 2 3 4 5 6 7\n", "t.txt"); }),
             "t.txt:2: a pose line has 8 numbers (timestamp tx ty tz qx qy qz qw), this one has 7");
-  EXPECT_EQ(Message([] { ParseTumTrajectory("1 2 3 4 0 0 0 x\n", "t.txt"); }),
+  EXPECT_EQ(ThrownMessage([] { ParseTumTrajectory("1 2 3 4 0 0 0 x\n", "t.txt"); }),
             "t.txt:1: \"x\" is not a finite number");
-  EXPECT_EQ(Message([] { ParseTumTrajectory("1 2 3 4 0 0 0 nan\n", "t.txt"); }),
+  EXPECT_EQ(ThrownMessage([] { ParseTumTrajectory("1 2 3 4 0 0 0 nan\n", "t.txt"); }),
             "t.txt:1: \"nan\" is not a finite number");
-  EXPECT_EQ(Message([] { ParseTumTrajectory("1 2 3 4 0 0 0 0.1\n", "t.txt"); }),
+  EXPECT_EQ(ThrownMessage([] { ParseTumTrajectory("1 2 3 4 0 0 0 0.1\n", "t.txt"); }),
             "t.txt:1: the quaternion's norm is 0.1; it must be near 1");
-  EXPECT_EQ(Message([] { ParseTumTrajectory("# nothing\n\n", "t.txt"); }),
+  EXPECT_EQ(ThrownMessage([] { ParseTumTrajectory("# nothing\n\n", "t.txt"); }),
             "t.txt: no pose in the trajectory");
   EXPECT_THROW(ReadTumTrajectory("/nonexistent/traj.txt"), ParseError);
+}
+
+TEST(TumTrajectoryLine, ReadsBackExactlyButForTheRotationsRounding) {
+  std::mt19937 rng(21);
+  std::normal_distribution<double> n(0.0, 1.0);
+  std::string text;
+  std::vector<StampedPose> poses;
+  for (int i = 0; i < 100; ++i) {
+    poses.push_back({1e9 + n(rng), Pose(Eigen::Vector3d(n(rng), n(rng), n(rng)),
+                                        Eigen::Vector3d(n(rng), n(rng), 10.0 * n(rng)))});
+    text += TumTrajectoryLine(poses.back());
+  }
+  const std::vector<StampedPose> back = ParseTumTrajectory(text, "written.txt");
+  ASSERT_EQ(back.size(), poses.size());
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    EXPECT_EQ(back[i].time_s, poses[i].time_s);
+    EXPECT_EQ(back[i].X_WS.t(), poses[i].X_WS.t());
+    EXPECT_LT((back[i].X_WS.R() - poses[i].X_WS.R()).cwiseAbs().maxCoeff(), 1e-14);
+  }
 }
 
 TEST(ParsePoseMatrix, ReadsTheSevenScenesLayout) {
@@ -76,19 +89,21 @@ TEST(ParsePoseMatrix, ReadsTheSevenScenesLayout) {
 
 TEST(ParsePoseMatrix, RejectsWhatIsNotARigidPose) {
   const std::string identity = "1 0 0 0\n0 1 0 0\n0 0 1 0\n";
-  EXPECT_EQ(Message([&] { ParsePoseMatrix(identity, "p.txt"); }),
+  EXPECT_EQ(ThrownMessage([&] { ParsePoseMatrix(identity, "p.txt"); }),
             "p.txt: a pose matrix has 4 rows, this file has 3");
-  EXPECT_EQ(Message([&] { ParsePoseMatrix(identity + "0 0 0 1\n0 0 0 1\n", "p.txt"); }),
+  EXPECT_EQ(ThrownMessage([&] { ParsePoseMatrix(identity + "0 0 0 1\n0 0 0 1\n", "p.txt"); }),
             "p.txt:5: a pose matrix has 4 rows; this is a fifth");
-  EXPECT_EQ(Message([&] { ParsePoseMatrix("1 0 0\n", "p.txt"); }),
+  EXPECT_EQ(ThrownMessage([&] { ParsePoseMatrix("1 0 0\n", "p.txt"); }),
             "p.txt:1: a pose matrix row has 4 numbers, this one has 3");
-  EXPECT_EQ(Message([&] { ParsePoseMatrix(identity + "0 0 1 1\n", "p.txt"); }),
+  EXPECT_EQ(ThrownMessage([&] { ParsePoseMatrix(identity + "0 0 1 1\n", "p.txt"); }),
             "p.txt: the last row of a pose matrix must be 0 0 0 1");
-  EXPECT_EQ(Message([&] { ParsePoseMatrix("-1 0 0 0\n0 1 0 0\n0 0 1 0\n0 0 0 1\n", "p.txt"); }),
-            "p.txt: rotation det = -1: must be > 0 (a rotation, not a reflection)");
-  EXPECT_EQ(Message([&] { ParsePoseMatrix("1.1 0 0 0\n0 1 0 0\n0 0 1 0\n0 0 0 1\n", "p.txt"); }),
-            "p.txt: rotation |R^T R - I| = 0.2100000000000002: must be <= 0.01 (a rotation, "
-            "rounded)");
+  EXPECT_EQ(
+      ThrownMessage([&] { ParsePoseMatrix("-1 0 0 0\n0 1 0 0\n0 0 1 0\n0 0 0 1\n", "p.txt"); }),
+      "p.txt: rotation det = -1: must be > 0 (a rotation, not a reflection)");
+  EXPECT_EQ(
+      ThrownMessage([&] { ParsePoseMatrix("1.1 0 0 0\n0 1 0 0\n0 0 1 0\n0 0 0 1\n", "p.txt"); }),
+      "p.txt: rotation |R^T R - I| = 0.2100000000000002: must be <= 0.01 (a rotation, "
+      "rounded)");
   EXPECT_THROW(ReadPoseMatrix("/nonexistent/frame.pose.txt"), ParseError);
 }
 
@@ -164,18 +179,18 @@ TEST(PosesForFrames, MatchesByOrderOrByTime) {
   ASSERT_EQ(by_time.size(), 2u);
   EXPECT_EQ(by_time[0].t().x(), 1.0);
   EXPECT_EQ(by_time[1].t().x(), 0.0);
-  EXPECT_EQ(Message([&] { PosesForFrames(trajectory, timed, PoseMatch::kOrder, 0.02, "t"); }),
+  EXPECT_EQ(ThrownMessage([&] { PosesForFrames(trajectory, timed, PoseMatch::kOrder, 0.02, "t"); }),
             "t: 3 poses for 2 frames; matched by order, the counts must be equal (or name the "
             "frames by their timestamps to match by time)");
-  EXPECT_EQ(Message([&] { PosesForFrames(trajectory, named, PoseMatch::kTime, 0.02, "t"); }),
+  EXPECT_EQ(ThrownMessage([&] { PosesForFrames(trajectory, named, PoseMatch::kTime, 0.02, "t"); }),
             "a.pcd: no timestamp in the file name to match a pose of t by time");
-  EXPECT_EQ(Message([&] {
+  EXPECT_EQ(ThrownMessage([&] {
               PosesForFrames(trajectory, {std::filesystem::path("105.png")}, PoseMatch::kTime, 0.02,
                              "t");
             }),
             "105.png: no pose of t within 0.02 s of its time 105");
   EXPECT_EQ(PoseMatchFromString("time"), PoseMatch::kTime);
-  EXPECT_EQ(Message([] { PoseMatchFromString("nearest", "--match"); }),
+  EXPECT_EQ(ThrownMessage([] { PoseMatchFromString("nearest", "--match"); }),
             "--match = \"nearest\": must be one of auto, order, time");
 }
 

@@ -15,18 +15,12 @@
 #include "foothold/mapping/mapper_json.h"
 #include "foothold/scene/primitives.h"
 #include "mapping/mapping_test_util.h"
+#include "support/thrown_message.h"
 
 namespace foothold {
 namespace {
 
-std::string Message(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "(no throw)";
-}
+using test::ThrownMessage;
 
 MapperOptions ZUp() {
   MapperOptions o;
@@ -43,7 +37,7 @@ TEST(MapperOptions, EveryRuleFailsWithItsName) {
   const auto fails = [](const std::function<void(MapperOptions&)>& edit) {
     MapperOptions o;
     edit(o);
-    return Message([&] { o.Validate(); });
+    return ThrownMessage([&] { o.Validate(); });
   };
   EXPECT_EQ(fails([](MapperOptions&) {}), "(no throw)");
   EXPECT_EQ(fails([](MapperOptions& o) { o.pipeline.max_slope_deg = 95; }),
@@ -190,14 +184,15 @@ TEST(Mapper, AnalysedFramesFusedInOrderGiveAddsMap) {
                std::invalid_argument);
   nlohmann::json bad = FrameAnalysisToJson(analyses[0]);
   bad["judge_points"].push_back(1.0);
-  EXPECT_EQ(Message([&] { FrameAnalysisFromJson(bad); }),
+  EXPECT_EQ(ThrownMessage([&] { FrameAnalysisFromJson(bad); }),
             "FrameAnalysis.judge_points.size() = " + std::to_string(bad["judge_points"].size()) +
                 ": must be a multiple of 3 (x y z ...)");
   bad.erase("sensor");
-  EXPECT_EQ(Message([&] { FrameAnalysisFromJson(bad); }).find("FrameAnalysis.judge_points"), 0u);
+  EXPECT_EQ(ThrownMessage([&] { FrameAnalysisFromJson(bad); }).find("FrameAnalysis.judge_points"),
+            0u);
   nlohmann::json no_sensor = FrameAnalysisToJson(analyses[0]);
   no_sensor.erase("sensor");
-  EXPECT_EQ(Message([&] { FrameAnalysisFromJson(no_sensor); }),
+  EXPECT_EQ(ThrownMessage([&] { FrameAnalysisFromJson(no_sensor); }),
             "FrameAnalysis.sensor = (missing): is required");
 }
 

@@ -8,6 +8,7 @@ FOOTHOLD_REQUIRE_REAL_DATA=1.
 
 import os
 import pathlib
+import subprocess
 
 import pytest
 
@@ -46,3 +47,20 @@ def cli():
         pytest.fail(f"FOOTHOLD_CLI_PATH={path} does not exist")
     return path
 
+
+
+@pytest.fixture(scope="session")
+def make_walk(tmp_path_factory):
+    """make_walk(n) -> (cli, folder, frames): `foothold scene --walk n` at 320 x 240 in a fresh
+    folder (frame-*.pcd in the sensor frame, trajectory.txt, truth.json); skips without the CLI."""
+
+    def make(frames):
+        path = os.environ.get("FOOTHOLD_CLI_PATH")
+        if not path:
+            pytest.skip("the foothold CLI is not built")
+        folder = tmp_path_factory.mktemp(f"walk{frames}")
+        subprocess.run([path, "scene", "--walk", str(frames), "--width", "320", "--height", "240",
+                        "--out", str(folder)], check=True, capture_output=True)
+        return path, folder, sorted(str(p) for p in folder.glob("frame-*.pcd"))
+
+    return make

@@ -23,15 +23,8 @@ def client():
 
 
 @pytest.fixture(scope="module")
-def walk(tmp_path_factory):
-    cli = os.environ.get("FOOTHOLD_CLI_PATH")
-    if not cli:
-        pytest.skip("the foothold CLI is not built")
-    folder = tmp_path_factory.mktemp("dask_walk")
-    subprocess.run([cli, "scene", "--walk", "5", "--width", "320", "--height", "240",
-                    "--out", str(folder)], check=True, capture_output=True)
-    frames = sorted(str(p) for p in folder.glob("frame-*.pcd"))
-    return cli, folder, frames
+def walk(make_walk):
+    return make_walk(5)
 
 
 def test_the_cluster_maps_the_frames_as_the_cli_does(client, walk):

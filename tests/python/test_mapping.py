@@ -12,16 +12,8 @@ import foothold
 
 
 @pytest.fixture(scope="module")
-def walk(tmp_path_factory):
-    import os
-
-    cli = os.environ.get("FOOTHOLD_CLI_PATH")
-    if not cli:
-        pytest.skip("the foothold CLI is not built")
-    folder = tmp_path_factory.mktemp("walk")
-    subprocess.run([cli, "scene", "--walk", "4", "--width", "320", "--height", "240",
-                    "--out", str(folder)], check=True, capture_output=True)
-    frames = sorted(str(p) for p in folder.glob("frame-*.pcd"))
+def walk(make_walk):
+    cli, folder, frames = make_walk(4)
     subprocess.run([cli, "map", *frames, "--foot", "rect:0.2x0.1", "--poses",
                     str(folder / "trajectory.txt"), "--threads", "1", "--quiet", "--out",
                     str(folder / "map.json")], check=True, capture_output=True)

@@ -38,6 +38,11 @@ std::vector<StampedPose> ReadTumTrajectory(const std::filesystem::path& path);
 /// The same for text in memory; `name` names the source in messages.
 std::vector<StampedPose> ParseTumTrajectory(std::string_view text, std::string_view name);
 
+/// One TUM trajectory line for `pose`, "timestamp tx ty tz qx qy qz qw\n", each number in the
+/// shortest form that reads back exactly (the quaternion of R_WS, w >= 0): ParseTumTrajectory
+/// reads the time and translation back exactly and the rotation to rounding.
+std::string TumTrajectoryLine(const StampedPose& pose);
+
 /// Reads a 4x4 pose matrix file (rows of 4 numbers, spaces or tabs, CRLF allowed); the last row
 /// must be 0 0 0 1 (to 1e-6) and the rotation within kMaxRotationError of a rotation.
 /// @throws foothold::ParseError naming the file for anything else.
