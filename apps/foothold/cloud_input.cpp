@@ -80,4 +80,11 @@ Eigen::Vector3d ParseVector3(std::string_view text, std::string_view option) {
   return v;
 }
 
+void AddPngSizeOption(CLI::App* cmd, std::vector<int>* size) {
+  cmd->add_option("--png-size", *size, "The picture's size in pixels: W,H")
+      ->delimiter(',')
+      ->expected(2)
+      ->default_str("1280,960");
+}
+
 }  // namespace foothold::cli

@@ -36,6 +36,9 @@ PointCloud ReadCloudInput(const CloudInput& input);
 /// @throws std::runtime_error naming the file if it cannot be written.
 void WriteTextFile(const std::string& path, const std::string& text);
 
+/// Adds --png-size W,H (pixels, default 1280,960) into `size` (two values).
+void AddPngSizeOption(CLI::App* cmd, std::vector<int>* size);
+
 /// Adds an option `name` taking x,y,z (three comma-separated numbers) into `value`.
 CLI::Option* AddVector3Option(CLI::App* cmd, const std::string& name, std::vector<double>* value,
                               const std::string& description);

@@ -218,10 +218,7 @@ void RegisterMap(CLI::App& app) {
   cmd->add_option("--out", args->out, "Map file to write (default: stdout)");
   cmd->add_option("--view", args->view, "Also write an HTML view of the map over every frame");
   cmd->add_option("--png", args->png, "Also write a PNG picture of the map over every frame");
-  cmd->add_option("--png-size", args->png_size, "The picture's size in pixels: W,H")
-      ->delimiter(',')
-      ->expected(2)
-      ->default_str("1280,960");
+  AddPngSizeOption(cmd, &args->png_size);
   args->threads_option =
       cmd->add_option("--threads", args->threads,
                       "Worker threads (default 0: all cores); the output does not depend on it")

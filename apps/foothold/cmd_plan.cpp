@@ -194,10 +194,7 @@ void RegisterPlan(CLI::App& app) {
                   "Also write a self-contained HTML view: the cloud (or the map's patches) with "
                   "the steps numbered, left soles blue, right soles orange");
   cmd->add_option("--png", args->png, "Also write a PNG picture of the same");
-  cmd->add_option("--png-size", args->png_size, "The picture's size in pixels: W,H")
-      ->delimiter(',')
-      ->expected(2)
-      ->default_str("1280,960");
+  AddPngSizeOption(cmd, &args->png_size);
   cmd->add_flag("--quiet", args->quiet, "No summary on stderr");
   cmd->callback([args] {
     if (!RunPlan(*args)) SetExitCode(kNoFoothold);

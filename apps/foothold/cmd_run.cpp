@@ -306,10 +306,7 @@ void RegisterRun(CLI::App& app) {
   cmd->add_option("--view", args->view,
                   "Also write a self-contained HTML view of the map ({stem} as for --out)");
   cmd->add_option("--png", args->png, "Also write a PNG picture of the map ({stem} as for --out)");
-  cmd->add_option("--png-size", args->png_size, "The picture's size in pixels: W,H")
-      ->delimiter(',')
-      ->expected(2)
-      ->default_str("1280,960");
+  AddPngSizeOption(cmd, &args->png_size);
   args->threads_option =
       cmd->add_option("--threads", args->threads,
                       "Worker threads (default 0: all cores); the output does not depend on it")
