@@ -2,11 +2,9 @@
 # both rules the build enforces: each area's library target links only the areas listed here
 # (CMakeLists.txt), and each area's files may include only their headers (CheckIncludes.cmake,
 # run as a build step of the area's target). The README's layout table shows the same rules.
-#
-# mapping/ (the multi-frame mapper) is listed ahead of its code: an area whose folders do not
-# exist yet has no target.
+
 set(FOOTHOLD_AREAS common geometry cloud patch fitting contact io map scene pipeline plan mapping
-                   view pcl)
+                   view pcl ros)
 set(FOOTHOLD_AREA_USES_common "")
 set(FOOTHOLD_AREA_USES_geometry common)
 set(FOOTHOLD_AREA_USES_cloud common geometry)
@@ -22,3 +20,6 @@ set(FOOTHOLD_AREA_USES_mapping common geometry cloud patch fitting contact io ma
 set(FOOTHOLD_AREA_USES_view common geometry cloud patch fitting contact io map scene pipeline)
 # The optional PCL adapter (header only, include/foothold/pcl/): PCL clouds into the pipeline.
 set(FOOTHOLD_AREA_USES_pcl common geometry cloud patch fitting contact io map pipeline)
+# The optional ROS 1 area (include/foothold/ros/, src/ros/): bags' clouds and transforms. It is
+# its own library, foothold::ros, linked to ROS's (cmake/FindRos1.cmake), not part of foothold.
+set(FOOTHOLD_AREA_USES_ros common geometry cloud)

@@ -31,6 +31,18 @@ target_compile_definitions(foothold_test_support PRIVATE
   FOOTHOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FOOTHOLD_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
+# The ROS tests' C++17 support (tests/ros/support/: ROS 1's headers do not compile as C++20).
+if(TARGET foothold_ros)
+  file(GLOB ROS1_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ros/support/*.cpp)
+  add_library(foothold_test_ros1 STATIC ${ROS1_SUPPORT_SOURCES})
+  foothold_set_target_options(foothold_test_ros1 STANDARD 17)
+  set_target_properties(foothold_test_ros1 PROPERTIES CXX_STANDARD 17)
+  target_include_directories(foothold_test_ros1 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                                                PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  # Linked by the tests with foothold_ros, whose C++20 requirement must not reach it.
+  target_link_libraries(foothold_test_ros1 PRIVATE Ros1::bag INTERFACE foothold_ros)
+endif()
+
 # One executable per test file, named after its path: tests/patch/patch_test.cpp -> patch_patch_test.
 file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(source ${TEST_SOURCES})
@@ -45,6 +57,9 @@ foreach(source ${TEST_SOURCES})
   endif()
   if(name MATCHES "^cli_" AND NOT TARGET foothold_cli)
     continue()  # the CLI is not built
+  endif()
+  if(name MATCHES "^ros_" AND NOT TARGET foothold_ros)
+    continue()  # ROS 1 is not built (FOOTHOLD_BUILD_ROS)
   endif()
   if(name MATCHES "_pcl_test$" AND (NOT PCL_FOUND OR FOOTHOLD_SANITIZE))
     # PCL is only a peer to compare against; its comparisons run in the plain build.
@@ -63,6 +78,9 @@ foreach(source ${TEST_SOURCES})
   endif()
   if(name MATCHES "^view_")
     target_link_libraries(${name} PRIVATE PNG::PNG)  # the view tests decode PNGs
+  endif()
+  if(name MATCHES "^ros_")
+    target_link_libraries(${name} PRIVATE foothold_test_ros1)
   endif()
   if(name MATCHES "^cli_")
     add_dependencies(${name} foothold_cli)
