@@ -11,7 +11,8 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/setup.sh" --demo
 "$root/scripts/build.sh" "$root/build-demo" -DFOOTHOLD_BUILD_TESTS=OFF \
-  -DFOOTHOLD_BUILD_BENCHMARKS=OFF -DFOOTHOLD_BUILD_PYTHON=OFF -DFOOTHOLD_BUILD_CLI=ON >/dev/null
+  -DFOOTHOLD_BUILD_BENCHMARKS=OFF -DFOOTHOLD_BUILD_PYTHON=OFF -DFOOTHOLD_BUILD_CLI=ON \
+  -DFOOTHOLD_BUILD_ROS=OFF >/dev/null
 cli="$root/build-demo/foothold"
 out="$root/out/demo"
 mkdir -p "$out"

@@ -23,7 +23,7 @@ fi
 if [[ ! -f "$build/build.ninja" ]]; then
   CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DFOOTHOLD_FUZZ=ON -DFOOTHOLD_BUILD_TESTS=OFF -DFOOTHOLD_BUILD_BENCHMARKS=OFF \
-    -DFOOTHOLD_BUILD_CLI=OFF -DFOOTHOLD_BUILD_VIEWER=OFF >/dev/null
+    -DFOOTHOLD_BUILD_CLI=OFF -DFOOTHOLD_BUILD_VIEWER=OFF -DFOOTHOLD_BUILD_ROS=OFF >/dev/null
 fi
 cmake --build "$build" --parallel "$(nproc)" --target make_seeds \
   $(for t in "${targets[@]}"; do echo "${t}_fuzzer"; done)

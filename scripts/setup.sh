@@ -38,6 +38,11 @@ case "$mode" in
       python3-dev python3-numpy python3-pytest pybind11-dev python3-dask python3-distributed
       # HTML viewer: its end-to-end test screenshots pages with headless Chromium
       chromium
+      # ROS 1 (Debian's own packages): bags in the CLI (src/ros/) and their tests, which write
+      # bags with rosbag; pluginlib-dev for rosbag's headers, which Debian's package omits
+      librosbag-storage-dev pluginlib-dev libtf2-dev libtf2-msgs-dev libsensor-msgs-dev
+      libstd-msgs-dev libgeometry-msgs-dev libvisualization-msgs-dev libtf2-ros-dev
+      libroscpp-dev
     )
     ;;
   *)

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bag_input.h"
 #include "cloud_input.h"
 #include "commands.h"
 #include "foothold/cloud/point_cloud.h"
@@ -105,6 +106,7 @@ void PrintText(const InfoArgs& args, CloudFormat format, const PointCloud& cloud
 }
 
 void RunInfo(const InfoArgs& args) {
+  if (IsBagPath(args.cloud.path)) return PrintBagInfo(args.cloud.path, args.json);
   const CloudFormat format = CloudFormatFromPath(args.cloud.path);
   const PointCloud cloud = ReadCloudInput(args.cloud);
   const std::size_t valid = CountValidPoints(cloud);
@@ -121,7 +123,9 @@ void RunInfo(const InfoArgs& args) {
 void RegisterInfo(CLI::App& app) {
   auto args = std::make_shared<InfoArgs>();
   CLI::App* info = app.add_subcommand(
-      "info", "Print what a cloud holds: points, valid points, grid, bounds, fields, viewpoint");
+      "info",
+      "Print what a cloud holds: points, valid points, grid, bounds, fields, viewpoint; for a "
+      "ROS 1 bag, its topics, transforms and cloud layouts");
   AddCloudInput(info, &args->cloud);
   info->add_flag("--json", args->json, "Print JSON instead of text");
   info->callback([args] { RunInfo(*args); });

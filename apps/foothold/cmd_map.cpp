@@ -10,6 +10,9 @@
 //  3. the cloud's VIEWPOINT, when it is not the identity (which every PCD writer puts by
 //     default): a cloud registered in the world, its points in W and the sensor's pose in W as
 //     its viewpoint (as `foothold scene` writes), taken as it is.
+// A ROS 1 bag gives the clouds of --topic (--frames, --every), each with its sensor's pose in
+// --world-frame at its header stamp from the bag's /tf and /tf_static (up: that frame's +z,
+// REP 103); a bag without transforms holds clouds already in one world frame (identity poses).
 
 #include <unistd.h>
 
@@ -24,6 +27,7 @@
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
+#include "bag_input.h"
 #include "cloud_input.h"
 #include "commands.h"
 #include "foothold/cloud/transform_cloud.h"
@@ -43,6 +47,7 @@ namespace {
 struct MapArgs {
   std::vector<std::string> clouds;
   CloudInput cloud;
+  BagInput bag;
   std::string foot;
   std::string poses;
   std::string match = "auto";
@@ -71,7 +76,11 @@ MapperOptions Options(const MapArgs& args, std::string* foot) {
   *foot = *config.foot;
   MapperOptions options;
   options.pipeline = config.options;
-  if (!args.up.empty()) options.pipeline.up_W = ToVector3(args.up);
+  if (!args.up.empty()) {
+    options.pipeline.up_W = ToVector3(args.up);
+  } else if (!args.bag.world_frame.empty()) {
+    options.pipeline.up_W = Eigen::Vector3d::UnitZ();  // REP 103: a world frame's z is up
+  }
   if (args.seed_count_option->count() > 0) options.pipeline.seed_count = args.seed_count;
   if (args.threads_option->count() > 0) options.pipeline.threads = args.threads;
   options.region_radius_m = args.region;
@@ -83,6 +92,10 @@ MapperOptions Options(const MapArgs& args, std::string* foot) {
 // identity (their points are already in W).
 std::vector<std::optional<Pose>> FramePoses(const MapArgs& args) {
   std::vector<std::optional<Pose>> poses(args.clouds.size());
+  const bool bags = std::any_of(args.clouds.begin(), args.clouds.end(), IsBagPath);
+  if (bags && !args.poses.empty()) {
+    throw CLI::ValidationError("--poses", "a bag's poses come from its /tf (--world-frame)");
+  }
   if (!args.poses.empty()) {
     const std::vector<StampedPose> trajectory = ReadTumTrajectory(args.poses);
     std::vector<std::filesystem::path> frames(args.clouds.begin(), args.clouds.end());
@@ -96,6 +109,20 @@ std::vector<std::optional<Pose>> FramePoses(const MapArgs& args) {
     if (std::filesystem::is_regular_file(matrix)) poses[i] = ReadPoseMatrix(matrix);
   }
   return poses;
+}
+
+// Adds a bag's frames: each in --world-frame by the bag's tf, or, without --world-frame, as it
+// is (a bag without transforms holds clouds in one world frame).
+template <typename Add>
+void AddBag(const MapArgs& args, const std::string& path, Add& add) {
+  const BagCounts counts = ForEachBagFrame(path, args.bag, [&](BagFrame& frame) {
+    const std::string name = path + " #" + std::to_string(frame.index);
+    add(frame.cloud_S, frame.X_WS.value_or(Pose()), name, name);
+  });
+  if (!args.quiet) {
+    std::fprintf(stderr, "map: %s: %s\n", path.c_str(),
+                 DescribeBagCounts(args.bag, counts).c_str());
+  }
 }
 
 // At most kHtmlViewMaxPoints points of all the frames in W, for the views: every s-th valid
@@ -118,7 +145,36 @@ void RunMap(const MapArgs& args) {
   PointCloud view_cloud;
   nlohmann::json updates = nlohmann::json::array();
   double seconds = 0.0;
+  std::size_t frames = 0;
+  // `label` names the frame on stderr: "2/5 path" for a file, "path #3" for a bag's message.
+  auto add = [&](const PointCloud& cloud, const Pose& X_WS, const std::string& name,
+                 const std::string& label) {
+    const MapUpdate u = mapper.Add(cloud, X_WS);
+    const double frame_s = u.transform_s + u.pipeline_timings.total_s + u.fusion_s;
+    seconds += frame_s;
+    ++frames;
+    if (views) {
+      const std::size_t stride = std::max<std::size_t>(
+          1, args.clouds.size() * CountValidPoints(cloud) / kHtmlViewMaxPoints + 1);
+      AppendViewPoints(TransformCloud(cloud, X_WS), stride, &view_cloud);
+    }
+    nlohmann::json update = MapUpdateToJson(u);
+    update["cloud"] = name;
+    updates.push_back(update);
+    if (!args.quiet) {
+      std::fprintf(stderr,
+                   "map: %s: %zu footholds: %zu added, %zu merged, %zu replaced, %zu "
+                   "outranked; %zu changed, %zu evicted; map %zu; %.1f ms (fusion %.2f)\n",
+                   label.c_str(), u.footholds, u.added, u.merged, u.replaced, u.outranked,
+                   u.changed, u.evicted, u.map_size, 1e3 * frame_s, 1e3 * u.fusion_s);
+    }
+    if (u.pose_suspect) std::fprintf(stderr, "map: warning: %s\n", u.warning.c_str());
+  };
   for (std::size_t i = 0; i < args.clouds.size(); ++i) {
+    if (IsBagPath(args.clouds[i])) {
+      AddBag(args, args.clouds[i], add);
+      continue;
+    }
     CloudInput input = args.cloud;
     input.path = args.clouds[i];
     PointCloud cloud = ReadCloudInput(input);
@@ -134,27 +190,10 @@ void RunMap(const MapArgs& args) {
                        PoseMatrixPathFor(args.clouds[i]).string() +
                        " beside it, or a VIEWPOINT (not the identity) in it");
     }
-    const MapUpdate u = mapper.Add(cloud, X_WS);
-    const double frame_s = u.transform_s + u.pipeline_timings.total_s + u.fusion_s;
-    seconds += frame_s;
-    if (views) {
-      const std::size_t stride = std::max<std::size_t>(
-          1, args.clouds.size() * CountValidPoints(cloud) / kHtmlViewMaxPoints + 1);
-      AppendViewPoints(TransformCloud(cloud, X_WS), stride, &view_cloud);
-    }
-    nlohmann::json update = MapUpdateToJson(u);
-    update["cloud"] = args.clouds[i];
-    updates.push_back(update);
-    if (!args.quiet) {
-      std::fprintf(stderr,
-                   "map: %zu/%zu %s: %zu footholds: %zu added, %zu merged, %zu replaced, %zu "
-                   "outranked; %zu changed, %zu evicted; map %zu; %.1f ms (fusion %.2f)\n",
-                   i + 1, args.clouds.size(), args.clouds[i].c_str(), u.footholds, u.added,
-                   u.merged, u.replaced, u.outranked, u.changed, u.evicted, u.map_size,
-                   1e3 * frame_s, 1e3 * u.fusion_s);
-    }
-    if (u.pose_suspect) std::fprintf(stderr, "map: warning: %s\n", u.warning.c_str());
+    add(cloud, X_WS, args.clouds[i],
+        std::to_string(i + 1) + "/" + std::to_string(args.clouds.size()) + " " + args.clouds[i]);
   }
+  if (frames == 0) throw ParseError("no frame to map: every message of the bags was skipped");
   const PatchMap& map = mapper.map();
   nlohmann::json file = MapperMapFileJson(mapper);
   file["updates"] = updates;
@@ -184,6 +223,10 @@ void RegisterMap(CLI::App& app) {
       "each frame's footholds fused into the map, a surface seen again kept once, what a frame "
       "shows changed replaced, and only the region around the latest sensor pose kept");
   AddCloudInputs(cmd, &args->clouds, &args->cloud);
+  AddBagOptions(cmd, &args->bag,
+                "For a bag: the world frame (e.g. odom, map): each cloud's pose in it at its "
+                "stamp from the bag's /tf and /tf_static, up its +z; a message without that pose "
+                "is skipped. Without it, a bag's clouds are taken as already in one world frame");
   cmd->add_option("--foot", args->foot, "The foot: rect:LxW or sphere:R (m)");
   cmd->add_option("--poses", args->poses,
                   "TUM RGB-D trajectory (timestamp tx ty tz qx qy qz qw: the sensor in the "

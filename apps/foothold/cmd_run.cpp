@@ -3,7 +3,9 @@
 //                       [--out map.json] [--view map.html] [--png map.png] ...
 // The whole pipeline (pipeline/pipeline.h) on each cloud: the patch map as JSON (map_file.h),
 // and optionally the HTML view and the PNG picture of it. Several clouds make a batch, whose
-// output names hold {stem} (the cloud's file name without its extension).
+// output names hold {stem} (the cloud's file name without its extension). A ROS 1 bag gives the
+// clouds of --topic (--frames, --every), named by {stamp} (the header stamp) or {index} (the
+// message's index on the topic); with --world-frame, up is that frame's +z at each stamp.
 
 #include <unistd.h>
 
@@ -18,6 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bag_input.h"
 #include "cloud_input.h"
 #include "commands.h"
 #include "foothold/common/error.h"
@@ -35,6 +38,7 @@ namespace {
 struct RunArgs {
   std::vector<std::string> clouds;
   CloudInput cloud;  ///< the depth-image options; `path` is set per cloud
+  BagInput bag;
   std::string foot;
   std::vector<std::string> seeds;  ///< "x,y,z" each
   std::size_t seed_count = 0;
@@ -128,34 +132,61 @@ PipelineConfig Options(const RunArgs& args) {
   return config;
 }
 
-constexpr std::string_view kStem = "{stem}";
+// The names of one frame's outputs: {stem}, and a bag message's {stamp} and {index}.
+struct FrameNames {
+  std::string stem;
+  std::string stamp;
+  std::string index;
+};
 
-// `pattern` with every {stem} replaced by `stem`.
-std::string ExpandStem(const std::string& pattern, const std::string& stem) {
+// `pattern` with every {stem}, {stamp} and {index} replaced.
+std::string Expand(const std::string& pattern, const FrameNames& names) {
   std::string out = pattern;
-  for (std::size_t at = out.find(kStem); at != std::string::npos;
-       at = out.find(kStem, at + stem.size())) {
-    out.replace(at, kStem.size(), stem);
+  for (const auto& [key, value] :
+       {std::pair<std::string_view, const std::string&>{"{stem}", names.stem},
+        {"{stamp}", names.stamp},
+        {"{index}", names.index}}) {
+    for (std::size_t at = out.find(key); at != std::string::npos;
+         at = out.find(key, at + value.size())) {
+      out.replace(at, key.size(), value);
+    }
   }
   return out;
 }
 
-// A batch must name each output per cloud: --out is required, and every output holds {stem};
-// two clouds with one stem would write the same files.
+bool Has(const std::string& pattern, std::string_view key) {
+  return pattern.find(key) != std::string::npos;
+}
+
+// A batch must name each output per frame: --out is required, and every output holds {stem}
+// (several files) and {stamp} or {index} (a bag of several frames); two clouds with one stem
+// would write the same files.
 void CheckBatch(const RunArgs& args) {
-  if (args.clouds.size() < 2) return;
+  std::size_t frames = 0;
+  bool bag_batch = false;
+  for (const std::string& path : args.clouds) {
+    const std::size_t n = IsBagPath(path) ? CountBagFrames(path, args.bag) : 1;
+    frames += n;
+    bag_batch = bag_batch || n > 1;
+  }
+  const bool files = args.clouds.size() > 1;
+  if (frames < 2 && !files) return;
+  const std::string need = std::string(files ? "{stem}" : "") +
+                           (files && bag_batch ? " and " : "") +
+                           (bag_batch ? "{stamp} or {index}" : "");
   if (args.out.empty()) {
-    throw CLI::ValidationError("--out",
-                               "a batch of " + std::to_string(args.clouds.size()) +
-                                   " clouds needs --out with {stem}, e.g. maps/{stem}.json");
+    throw CLI::ValidationError("--out", "a batch of " + std::to_string(frames) +
+                                            " clouds needs --out with " + need +
+                                            ", e.g. maps/{stem}-{index}.json");
   }
   for (const auto& [name, value] : {std::pair<std::string, const std::string&>{"--out", args.out},
                                     {"--view", args.view},
                                     {"--png", args.png}}) {
-    if (!value.empty() && value.find(kStem) == std::string::npos) {
-      throw CLI::ValidationError(name, "\"" + value +
-                                           "\" has no {stem}: every cloud of the batch "
-                                           "would write it");
+    if (value.empty()) continue;
+    if ((files && !Has(value, "{stem}")) ||
+        (bag_batch && !Has(value, "{stamp}") && !Has(value, "{index}"))) {
+      throw CLI::ValidationError(
+          name, "\"" + value + "\" has no " + need + ": every cloud of the batch would write it");
     }
   }
   std::set<std::string> stems;
@@ -194,24 +225,19 @@ void PrintSeedSummary(const PipelineResult& result, const PipelineOptions& optio
   }
 }
 
-// Runs the pipeline on cloud `k` of the batch and writes its outputs; returns whether its map
-// holds any foothold.
-bool RunOne(const RunArgs& args, const PipelineConfig& config, const Foot& foot, std::size_t k) {
-  const std::string& path = args.clouds[k];
-  const bool batch = args.clouds.size() > 1;
-  const std::string stem = std::filesystem::path(path).stem().string();
-  CloudInput input = args.cloud;
-  input.path = path;
-  const PointCloud cloud = ReadCloudInput(input);
-
-  // In a batch the bar's stage names the cloud's place in it, e.g. "2/5 fit".
-  const std::string prefix =
-      batch ? std::to_string(k + 1) + "/" + std::to_string(args.clouds.size()) + " " : "";
+// Runs the pipeline on one cloud and writes its outputs; returns whether its map holds any
+// foothold. `label` names the cloud in a batch ("2/5 path: "); `X_WS`, when given, sets up (the
+// world's +z) unless the options fix it.
+bool RunCloud(const RunArgs& args, PipelineConfig config, const Foot& foot, const PointCloud& cloud,
+              const FrameNames& names, const std::string& label, const std::optional<Pose>& X_WS) {
+  if (X_WS.has_value() && !config.options.up_W.has_value()) {
+    config.options.up_W = X_WS->R().transpose() * Eigen::Vector3d::UnitZ();
+  }
   ProgressBar bar;
   PipelineProgress progress;
   if (!args.quiet && isatty(STDERR_FILENO) == 1) {
-    progress = [&bar, &prefix](std::string_view stage, std::size_t done, std::size_t total) {
-      bar.Update(prefix + std::string(stage), done, total);
+    progress = [&bar, &label](std::string_view stage, std::size_t done, std::size_t total) {
+      bar.Update(label + std::string(stage), done, total);
     };
   }
   const PipelineResult result = RunPipeline(cloud, foot, config.options, progress);
@@ -221,20 +247,19 @@ bool RunOne(const RunArgs& args, const PipelineConfig& config, const Foot& foot,
   if (args.out.empty()) {
     std::cout << MapFileText(map);
   } else {
-    WriteMapFile(ExpandStem(args.out, stem), map);
+    WriteMapFile(Expand(args.out, names), map);
   }
-  if (!args.view.empty()) WriteHtmlView(ExpandStem(args.view, stem), cloud, map);
+  if (!args.view.empty()) WriteHtmlView(Expand(args.view, names), cloud, map);
   if (!args.png.empty()) {
-    WritePngView(ExpandStem(args.png, stem), cloud, map, args.png_size[0], args.png_size[1]);
+    WritePngView(Expand(args.png, names), cloud, map, args.png_size[0], args.png_size[1]);
   }
 
   if (!args.quiet) {
     const PipelineTimings& t = result.timings;
-    const std::string name = batch ? prefix + path + ": " : "";
     std::fprintf(stderr,
                  "run: %s%zu seeds, %zu footholds in the map (%d found); %.1f ms (up %.1f, index "
                  "%.1f, seeds %.1f, fit %.1f, contact %.1f, map %.1f)\n",
-                 name.c_str(), result.seeds.size(), result.map.patches().size(),
+                 label.c_str(), result.seeds.size(), result.map.patches().size(),
                  map["outcomes"]["foothold"].get<int>(), 1e3 * t.total_s, 1e3 * t.up_s,
                  1e3 * t.index_s, 1e3 * t.seeds_s, 1e3 * t.fit_s, 1e3 * t.contact_s, 1e3 * t.map_s);
     std::fprintf(stderr, "run: %s\n", result.up.explanation.c_str());
@@ -243,13 +268,39 @@ bool RunOne(const RunArgs& args, const PipelineConfig& config, const Foot& foot,
   return !result.map.patches().empty();
 }
 
-// Runs every cloud in turn; returns whether every map holds a foothold.
+// Runs every cloud in turn (each frame of a bag); returns whether every map holds a foothold.
 bool RunRun(const RunArgs& args) {
   CheckBatch(args);
   const PipelineConfig config = Options(args);
   const std::unique_ptr<Foot> foot = ParseFoot(*config.foot);
+  const bool batch = args.clouds.size() > 1;
   bool all = true;
-  for (std::size_t k = 0; k < args.clouds.size(); ++k) all = RunOne(args, config, *foot, k) && all;
+  for (std::size_t k = 0; k < args.clouds.size(); ++k) {
+    const std::string& path = args.clouds[k];
+    const std::string stem = std::filesystem::path(path).stem().string();
+    // In a batch the bar's stage and the summary name the cloud's place in it, e.g. "2/5 fit".
+    const std::string place =
+        batch ? std::to_string(k + 1) + "/" + std::to_string(args.clouds.size()) + " " : "";
+    if (!IsBagPath(path)) {
+      CloudInput input = args.cloud;
+      input.path = path;
+      all = RunCloud(args, config, *foot, ReadCloudInput(input), {stem, "", ""},
+                     batch ? place + path + ": " : "", std::nullopt) &&
+            all;
+      continue;
+    }
+    const BagCounts counts = ForEachBagFrame(path, args.bag, [&](BagFrame& frame) {
+      const std::string label = place + path + " #" + std::to_string(frame.index) + ": ";
+      all = RunCloud(args, config, *foot, frame.cloud_S,
+                     {stem, frame.stamp, std::to_string(frame.index)}, label, frame.X_WS) &&
+            all;
+    });
+    if (!args.quiet) {
+      std::fprintf(stderr, "run: %s: %s\n", path.c_str(),
+                   DescribeBagCounts(args.bag, counts).c_str());
+    }
+    if (counts.used == 0) all = false;
+  }
   return all;
 }
 
@@ -264,6 +315,9 @@ void RegisterRun(CLI::App& app) {
       "(docs/pipeline.md); optionally an HTML view and a PNG picture of it. Several clouds make "
       "a batch: the output names hold {stem}, e.g. --out maps/{stem}.json");
   AddCloudInputs(cmd, &args->clouds, &args->cloud);
+  AddBagOptions(cmd, &args->bag,
+                "For a bag: up is this frame's +z (REP 103: odom, map) at each message's stamp, "
+                "from the bag's /tf and /tf_static; a message without that pose is skipped");
   cmd->add_option("--foot", args->foot, "The foot: rect:LxW or sphere:R (m)");
   CLI::Option* seed = cmd->add_option(
       "--seed", args->seeds,
@@ -302,7 +356,8 @@ void RegisterRun(CLI::App& app) {
                   "flags override it");
   cmd->add_option("--out", args->out,
                   "Map file to write (default: stdout); {stem} is the cloud's file name without "
-                  "its extension (required in a batch)");
+                  "its extension, {stamp} and {index} a bag message's header stamp and index "
+                  "(required in a batch)");
   cmd->add_option("--view", args->view,
                   "Also write a self-contained HTML view of the map ({stem} as for --out)");
   cmd->add_option("--png", args->png, "Also write a PNG picture of the map ({stem} as for --out)");

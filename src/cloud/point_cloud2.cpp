@@ -108,7 +108,7 @@ PointCloud DecodePointCloud2(const PointCloud2Message& message) {
     cloud.fields.push_back({field.name, TypeLetter(type), PointFieldSize(field.datatype),
                             static_cast<int>(field.count)});
     for (std::size_t axis = 0; axis < 3; ++axis) {
-      if (field.name != std::string_view("xyz" + axis, 1)) continue;
+      if (field.name != std::string_view(&"xyz"[axis], 1)) continue;
       RequireValue(!xyz[axis].has_value(), FieldName(i) + ".name", field.name,
                    "given twice (also " + FieldName(xyz[axis].value_or(0)) + ")");
       xyz[axis] = i;
