@@ -12,9 +12,8 @@ namespace {
 
 TEST(BagInputCli, ABagIsReadOrRefusedWithTheReason) {
   const std::string bag = (test::MakeTempDir("bag_input_cli") / "missing.bag").string();
-  const test::CommandResult r = test::RunCommand(std::string("'") + FOOTHOLD_CLI_PATH +
-                                                 "' run '" + bag +
-                                                 "' --topic /points --foot rect:0.2x0.1");
+  const test::CommandResult r = test::RunCommand(std::string("'") + FOOTHOLD_CLI_PATH + "' run '" +
+                                                 bag + "' --topic /points --foot rect:0.2x0.1");
   EXPECT_EQ(r.exit_code, 3) << r.err;
   const bool read = r.err.find(bag + ": no such file") != std::string::npos;
   const bool refused =
