@@ -15,9 +15,9 @@ option(FOOTHOLD_BUILD_CLI "Build the foothold command-line tool" ON)
 option(FOOTHOLD_BUILD_PYTHON "Build the Python module (python/) when pybind11 and numpy are found" ON)
 # The views inline npm's three.js; the CLI and the Python module draw maps and need them.
 option(FOOTHOLD_BUILD_VIEWER "Build the HTML and PNG views (view/)" ON)
-# ROS 1 (Debian's packages; scripts/setup.sh installs them): bags into the CLI, foothold_node.
+# ROS 1 (Debian's packages; scripts/setup.sh installs them): bags into the CLI.
 set(FOOTHOLD_BUILD_ROS AUTO CACHE STRING
-    "Build the ROS 1 parts (src/ros/, foothold_node): AUTO (when found), ON (required) or OFF")
+    "Build the ROS 1 parts (src/ros/: bags): AUTO (when found), ON (required) or OFF")
 set_property(CACHE FOOTHOLD_BUILD_ROS PROPERTY STRINGS AUTO ON OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
@@ -40,10 +40,10 @@ elseif(NOT FOOTHOLD_BUILD_ROS STREQUAL "OFF")
   message(FATAL_ERROR "FOOTHOLD_BUILD_ROS = ${FOOTHOLD_BUILD_ROS}: must be AUTO, ON or OFF")
 endif()
 if(FOOTHOLD_WITH_ROS)
-  message(STATUS "ROS 1: found (bags in the CLI, foothold_node)")
+  message(STATUS "ROS 1: found (foothold::ros: bags in the CLI)")
 else()
   message(STATUS "ROS 1: not built (FOOTHOLD_BUILD_ROS=${FOOTHOLD_BUILD_ROS}; scripts/setup.sh "
-                 "installs Debian's ROS 1 packages): no bags, no foothold_node")
+                 "installs Debian's ROS 1 packages): no bags")
 endif()
 
 include(EmbedFile)

@@ -1,9 +1,8 @@
-# Finds the ROS 1 libraries that Debian 12 ships (apt: librosbag-storage-dev, libtf2-dev,
-# libtf2-ros-dev, libroscpp-dev, libsensor-msgs-dev, libvisualization-msgs-dev; scripts/setup.sh
-# installs them) and defines, when all are found:
+# Finds the ROS 1 libraries that Debian 12 ships for reading bags (apt: librosbag-storage-dev,
+# pluginlib-dev, libtf2-dev, libtf2-msgs-dev, libsensor-msgs-dev, libstd-msgs-dev,
+# libgeometry-msgs-dev; scripts/setup.sh installs them) and defines, when all are found,
 #   Ros1::bag   rosbag_storage, tf2, rostime, cpp_common, roscpp_serialization, console_bridge:
 #               reading bags and their transforms (src/ros/)
-#   Ros1::node  Ros1::bag plus roscpp, rosconsole and tf2_ros: the node (apps/foothold_node/)
 # and sets Ros1_FOUND. Debian's catkin CMake configs need catkin and ament to load, and its
 # pkg-config files name packages that have no .pc file (pluginlib, geometry_msgs), so the headers
 # and libraries are found one by one here instead.
@@ -21,13 +20,11 @@ find_path(Ros1_AMENT_INDEX_INCLUDE_DIR ament_index_cpp/get_package_prefix.hpp
           PATH_SUFFIXES ament_index_cpp)
 find_path(Ros1_MESSAGES_INCLUDE_DIR sensor_msgs/PointCloud2.h)
 find_path(Ros1_TF2_INCLUDE_DIR tf2/buffer_core.h)
-find_path(Ros1_TF2_ROS_INCLUDE_DIR tf2_ros/transform_listener.h)
-find_path(Ros1_MARKERS_INCLUDE_DIR visualization_msgs/MarkerArray.h)
+find_path(Ros1_TF2_MSGS_INCLUDE_DIR tf2_msgs/TFMessage.h)
 set(Ros1_BAG_LIBRARY_NAMES rosbag_storage tf2 rostime cpp_common roscpp_serialization
                            console_bridge)
-set(Ros1_NODE_LIBRARY_NAMES roscpp rosconsole tf2_ros xmlrpcpp)
 set(Ros1_LIBRARY_VARS "")
-foreach(name ${Ros1_BAG_LIBRARY_NAMES} ${Ros1_NODE_LIBRARY_NAMES})
+foreach(name ${Ros1_BAG_LIBRARY_NAMES})
   find_library(Ros1_${name}_LIBRARY ${name})
   list(APPEND Ros1_LIBRARY_VARS Ros1_${name}_LIBRARY)
 endforeach()
@@ -35,22 +32,15 @@ find_package_handle_standard_args(Ros1
   REQUIRED_VARS Ros1_INCLUDE_DIR Ros1_PLUGINLIB_INCLUDE_DIR Ros1_CLASS_LOADER_INCLUDE_DIR
                 Ros1_RCPPUTILS_INCLUDE_DIR Ros1_RCUTILS_INCLUDE_DIR Ros1_AMENT_INDEX_INCLUDE_DIR
                 Ros1_MESSAGES_INCLUDE_DIR Ros1_TF2_INCLUDE_DIR
-                Ros1_TF2_ROS_INCLUDE_DIR Ros1_MARKERS_INCLUDE_DIR ${Ros1_LIBRARY_VARS})
+                Ros1_TF2_MSGS_INCLUDE_DIR ${Ros1_LIBRARY_VARS})
 
 if(Ros1_FOUND AND NOT TARGET Ros1::bag)
   add_library(Ros1::bag INTERFACE IMPORTED)
-  # ROS's headers are not -Wall -Wextra clean: they come in as system headers.
-  set_target_properties(Ros1::bag PROPERTIES
-    INTERFACE_SYSTEM_INCLUDE_DIRECTORIES
-    "${Ros1_INCLUDE_DIR};${Ros1_PLUGINLIB_INCLUDE_DIR};${Ros1_CLASS_LOADER_INCLUDE_DIR};${Ros1_RCPPUTILS_INCLUDE_DIR};${Ros1_RCUTILS_INCLUDE_DIR};${Ros1_AMENT_INDEX_INCLUDE_DIR}"
-    INTERFACE_INCLUDE_DIRECTORIES
-    "${Ros1_PLUGINLIB_INCLUDE_DIR};${Ros1_CLASS_LOADER_INCLUDE_DIR};${Ros1_RCPPUTILS_INCLUDE_DIR};${Ros1_RCUTILS_INCLUDE_DIR};${Ros1_AMENT_INDEX_INCLUDE_DIR}")
+  # An imported target's include folders are system folders (-isystem): ROS's headers are not
+  # -Wall -Wextra clean.
+  set_target_properties(Ros1::bag PROPERTIES INTERFACE_INCLUDE_DIRECTORIES
+    "${Ros1_INCLUDE_DIR};${Ros1_PLUGINLIB_INCLUDE_DIR};${Ros1_CLASS_LOADER_INCLUDE_DIR};${Ros1_RCPPUTILS_INCLUDE_DIR};${Ros1_RCUTILS_INCLUDE_DIR};${Ros1_AMENT_INDEX_INCLUDE_DIR}")
   foreach(name ${Ros1_BAG_LIBRARY_NAMES})
     target_link_libraries(Ros1::bag INTERFACE "${Ros1_${name}_LIBRARY}")
-  endforeach()
-  add_library(Ros1::node INTERFACE IMPORTED)
-  target_link_libraries(Ros1::node INTERFACE Ros1::bag)
-  foreach(name ${Ros1_NODE_LIBRARY_NAMES})
-    target_link_libraries(Ros1::node INTERFACE "${Ros1_${name}_LIBRARY}")
   endforeach()
 endif()

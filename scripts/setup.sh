@@ -41,8 +41,7 @@ case "$mode" in
       # ROS 1 (Debian's own packages): bags in the CLI (src/ros/) and their tests, which write
       # bags with rosbag; pluginlib-dev for rosbag's headers, which Debian's package omits
       librosbag-storage-dev pluginlib-dev libtf2-dev libtf2-msgs-dev libsensor-msgs-dev
-      libstd-msgs-dev libgeometry-msgs-dev libvisualization-msgs-dev libtf2-ros-dev
-      libroscpp-dev
+      libstd-msgs-dev libgeometry-msgs-dev
     )
     ;;
   *)
