@@ -1,11 +1,13 @@
 # One place for warnings and sanitizers, applied to every foothold target.
 function(foothold_set_target_options target)
-  # STANDARD 17: only src/ros/ros1/, whose ROS 1 headers do not compile as C++20.
+  # STANDARD 17: only src/ros/ros1/ and the ROS tests' support, whose ROS 1 headers do not
+  # compile as C++20.
   cmake_parse_arguments(ARG "" "STANDARD" "" ${ARGN})
   if(NOT ARG_STANDARD)
     set(ARG_STANDARD 20)
   endif()
   target_compile_features(${target} PUBLIC cxx_std_${ARG_STANDARD})
+  set_target_properties(${target} PROPERTIES CXX_STANDARD ${ARG_STANDARD})
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
   endif()

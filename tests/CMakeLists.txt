@@ -36,7 +36,6 @@ if(TARGET foothold_ros)
   file(GLOB ROS1_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ros/support/*.cpp)
   add_library(foothold_test_ros1 STATIC ${ROS1_SUPPORT_SOURCES})
   foothold_set_target_options(foothold_test_ros1 STANDARD 17)
-  set_target_properties(foothold_test_ros1 PROPERTIES CXX_STANDARD 17)
   target_include_directories(foothold_test_ros1 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                                 PRIVATE ${PROJECT_SOURCE_DIR}/src)
   # Linked by the tests with foothold_ros, whose C++20 requirement must not reach it.

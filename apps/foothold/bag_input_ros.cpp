@@ -20,18 +20,19 @@ BagSelection Selection(const BagInput& input) {
   s.every = input.every;
   if (input.frames.empty()) return s;
   const std::size_t colon = input.frames.find(':');
-  auto number = [&input](std::string_view text, std::size_t fallback) {
+  auto bad = [&input] {
+    return CLI::ValidationError("--frames", "\"" + input.frames +
+                                                "\": must be A:B, message indices from 0 (B "
+                                                "excluded), e.g. 10:20, :5 or 30:");
+  };
+  if (colon == std::string::npos) throw bad();
+  auto number = [&bad](std::string_view text, std::size_t fallback) {
     if (text.empty()) return fallback;
     std::size_t value = 0;
     const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (error != std::errc() || end != text.data() + text.size()) {
-      throw CLI::ValidationError("--frames", "\"" + input.frames +
-                                                 "\": must be A:B, message indices from 0 (B "
-                                                 "excluded), e.g. 10:20, :5 or 30:");
-    }
+    if (error != std::errc() || end != text.data() + text.size()) throw bad();
     return value;
   };
-  if (colon == std::string::npos) number("x", 0);  // not A:B
   const std::string_view text(input.frames);
   s.first = number(text.substr(0, colon), 0);
   s.last = number(text.substr(colon + 1), std::numeric_limits<std::size_t>::max());
@@ -51,11 +52,7 @@ void RequireTopic(const BagInput& input) {
 
 std::size_t CountBagFrames(const std::string& path, const BagInput& input) {
   RequireTopic(input);
-  const BagSelection selection = Selection(input);
-  for (const BagTopicInfo& t : ReadBagInfo(path).topics) {
-    if (t.name == input.topic) return selection.Count(t.messages);
-  }
-  return 0;  // ForEachBagFrame says the topic is missing
+  return Selection(input).Count(CountBagClouds(path, input.topic));
 }
 
 BagCounts ForEachBagFrame(const std::string& path, const BagInput& input,

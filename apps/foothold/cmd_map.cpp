@@ -145,14 +145,12 @@ void RunMap(const MapArgs& args) {
   PointCloud view_cloud;
   nlohmann::json updates = nlohmann::json::array();
   double seconds = 0.0;
-  std::size_t frames = 0;
   // `label` names the frame on stderr: "2/5 path" for a file, "path #3" for a bag's message.
   auto add = [&](const PointCloud& cloud, const Pose& X_WS, const std::string& name,
                  const std::string& label) {
     const MapUpdate u = mapper.Add(cloud, X_WS);
     const double frame_s = u.transform_s + u.pipeline_timings.total_s + u.fusion_s;
     seconds += frame_s;
-    ++frames;
     if (views) {
       const std::size_t stride = std::max<std::size_t>(
           1, args.clouds.size() * CountValidPoints(cloud) / kHtmlViewMaxPoints + 1);
@@ -193,7 +191,8 @@ void RunMap(const MapArgs& args) {
     add(cloud, X_WS, args.clouds[i],
         std::to_string(i + 1) + "/" + std::to_string(args.clouds.size()) + " " + args.clouds[i]);
   }
-  if (frames == 0) throw ParseError("no frame to map: every message of the bags was skipped");
+  if (mapper.frames() == 0)
+    throw ParseError("no frame to map: every message of the bags was skipped");
   const PatchMap& map = mapper.map();
   nlohmann::json file = MapperMapFileJson(mapper);
   file["updates"] = updates;

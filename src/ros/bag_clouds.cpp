@@ -1,6 +1,7 @@
 #include "foothold/ros/bag_clouds.h"
 
 #include <algorithm>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -22,27 +23,46 @@ void BagSelection::Validate() const {
                "must be > first = " + std::to_string(first));
 }
 
+namespace {
+
+// Checks that `topic` is a sensor_msgs/PointCloud2 topic of the bag.
+void CheckCloudTopic(const internal::ros1::Bag& bag, const std::string& topic,
+                     const std::filesystem::path& path) {
+  std::string type;
+  std::set<std::string> clouds;
+  for (const internal::ros1::Connection& c : bag.connections()) {
+    if (c.topic == topic) type = c.type;
+    if (c.type == "sensor_msgs/PointCloud2") clouds.insert(c.topic);
+  }
+  if (type.empty()) {
+    std::string names;
+    for (const std::string& name : clouds) names += (names.empty() ? "" : ", ") + name;
+    ThrowInvalid("topic", topic,
+                 "not in " + path.string() + " (its sensor_msgs/PointCloud2 topics: " +
+                     (names.empty() ? "none" : names) + ")");
+  }
+  RequireValue(type == "sensor_msgs/PointCloud2", "topic", topic,
+               "is of type " + type + ", not sensor_msgs/PointCloud2");
+}
+
+}  // namespace
+
+std::size_t CountBagClouds(const std::filesystem::path& path, const std::string& topic) {
+  std::size_t messages = 0;
+  internal::ReadBag(path, [&](const internal::ros1::Bag& bag) {
+    CheckCloudTopic(bag, topic, path);
+    messages = bag.Count(topic);
+  });
+  return messages;
+}
+
 std::size_t ReadBagClouds(const std::filesystem::path& path, const std::string& topic,
                           const BagSelection& selection,
                           const std::function<void(BagCloud&)>& visit) {
   selection.Validate();
   std::size_t messages = 0;
   internal::ReadBag(path, [&](const internal::ros1::Bag& bag) {
-    std::string type;
-    std::string clouds;
-    for (const internal::ros1::Connection& c : bag.connections()) {
-      if (c.topic == topic) type = c.type;
-      if (c.type == "sensor_msgs/PointCloud2" && clouds.find(c.topic) == std::string::npos) {
-        clouds += (clouds.empty() ? "" : ", ") + c.topic;
-      }
-    }
-    if (type.empty()) {
-      ThrowInvalid("topic", topic,
-                   "not in " + path.string() + " (its sensor_msgs/PointCloud2 topics: " +
-                       (clouds.empty() ? "none" : clouds) + ")");
-    }
-    RequireValue(type == "sensor_msgs/PointCloud2", "topic", topic,
-                 "is of type " + type + ", not sensor_msgs/PointCloud2");
+    CheckCloudTopic(bag, topic, path);
     messages = bag.Count(topic);
     bag.ForEachCloud(
         topic, [&selection](std::size_t index) { return selection.Selects(index); },
@@ -57,18 +77,8 @@ std::size_t ReadBagClouds(const std::filesystem::path& path, const std::string& 
           }
           cloud.stamp = internal::ToBagStamp(c.stamp);
           cloud.frame_id = c.frame_id;
-          PointCloud2Message message;
-          message.height = c.height;
-          message.width = c.width;
-          message.is_bigendian = c.is_bigendian;
-          message.point_step = c.point_step;
-          message.row_step = c.row_step;
-          message.data = c.data;
-          for (const internal::ros1::Field& f : c.fields) {
-            message.fields.push_back({f.name, f.offset, f.datatype, f.count});
-          }
           try {
-            cloud.cloud_S = DecodePointCloud2(message);
+            cloud.cloud_S = DecodePointCloud2(internal::ToPointCloud2Message(c));
           } catch (const std::invalid_argument& e) {
             cloud.skip_reason = e.what();
           }

@@ -5,6 +5,9 @@
 #include <filesystem>
 #include <functional>
 
+#include <vector>
+
+#include "foothold/cloud/point_cloud2.h"
 #include "foothold/ros/bag_info.h"
 #include "ros/ros1/ros1_bag.h"
 
@@ -15,5 +18,11 @@ namespace foothold::internal {
 void ReadBag(const std::filesystem::path& path, const std::function<void(const ros1::Bag&)>& read);
 
 inline BagStamp ToBagStamp(const ros1::Stamp& s) { return {s.sec, s.nsec}; }
+
+/// The message's fields as DecodePointCloud2 takes them.
+std::vector<PointCloud2Field> ToPointCloud2Fields(const std::vector<ros1::Field>& fields);
+
+/// The message's layout and bytes as DecodePointCloud2 takes them (a view of `cloud.data`).
+PointCloud2Message ToPointCloud2Message(const ros1::Cloud& cloud);
 
 }  // namespace foothold::internal

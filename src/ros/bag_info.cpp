@@ -36,12 +36,9 @@ BagInfo ReadBagInfo(const std::filesystem::path& path) {
           name, [](std::size_t index) { return index == 0; },
           [&](std::size_t, internal::ros1::Cloud& c) {
             if (!c.instantiated) return;
-            BagCloudLayout layout{name,       c.frame_id,     c.width,    c.height, c.point_step,
-                                  c.row_step, c.is_bigendian, c.is_dense, {}};
-            for (const internal::ros1::Field& f : c.fields) {
-              layout.fields.push_back({f.name, f.offset, f.datatype, f.count});
-            }
-            info.clouds.push_back(std::move(layout));
+            info.clouds.push_back({name, c.frame_id, c.width, c.height, c.point_step, c.row_step,
+                                   c.is_bigendian, c.is_dense,
+                                   internal::ToPointCloud2Fields(c.fields)});
           });
     }
     std::map<std::pair<std::string, std::string>, BagTransformInfo> edges;

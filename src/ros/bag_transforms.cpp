@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 #include <utility>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -44,24 +45,45 @@ bool Storable(const internal::ros1::Transform& t) {
 }  // namespace
 
 BagTransforms BagTransforms::Read(const std::filesystem::path& path) {
-  std::unique_ptr<Impl> impl;
-  internal::ReadBag(path, [&impl](const internal::ros1::Bag& bag) {
-    // The buffer keeps every transform of the bag: its cache spans the bag's record times, and
-    // an hour more (header stamps may run ahead of or behind them).
-    const double span_s = bag.messages() > 0 ? internal::ToBagStamp(bag.end_time()).seconds() -
-                                                   internal::ToBagStamp(bag.begin_time()).seconds()
-                                             : 0.0;
-    impl = std::make_unique<Impl>(span_s + 3600.0);
-    bag.ForEachTransform([&impl](const internal::ros1::Transform& t) {
-      if (!Storable(t) || !impl->buffer.Set(t)) {
-        ++impl->skipped;
-        return;
+  std::vector<internal::ros1::Transform> transforms;
+  std::size_t skipped = 0;
+  internal::ReadBag(path, [&](const internal::ros1::Bag& bag) {
+    bag.ForEachTransform([&](const internal::ros1::Transform& t) {
+      if (Storable(t)) {
+        transforms.push_back(t);
+      } else {
+        ++skipped;
       }
-      ++impl->transforms;
-      impl->frames.insert(StripSlash(t.parent));
-      impl->frames.insert(StripSlash(t.child));
     });
   });
+  // tf2 also logs, and drops, a transform of a frame at a stamp it already holds
+  // (TF_REPEATED_DATA) and one older than its cache keeps (TF_OLD_DATA). Repeats are dropped
+  // here, and the cache spans the transforms' own stamps (a bag's record times can be months
+  // from its header stamps), so every other transform is kept.
+  std::set<std::pair<std::string, std::pair<std::uint32_t, std::uint32_t>>> seen;
+  double first_s = 0.0;
+  double last_s = 0.0;
+  bool any = false;
+  for (const internal::ros1::Transform& t : transforms) {
+    if (t.is_static) continue;
+    const double t_s = internal::ToBagStamp(t.stamp).seconds();
+    first_s = any ? std::min(first_s, t_s) : t_s;
+    last_s = any ? std::max(last_s, t_s) : t_s;
+    any = true;
+  }
+  auto impl = std::make_unique<Impl>(last_s - first_s + 1.0);
+  impl->skipped = skipped;
+  for (const internal::ros1::Transform& t : transforms) {
+    const bool repeated =
+        !t.is_static && !seen.insert({StripSlash(t.child), {t.stamp.sec, t.stamp.nsec}}).second;
+    if (repeated || !impl->buffer.Set(t)) {
+      ++impl->skipped;
+      continue;
+    }
+    ++impl->transforms;
+    impl->frames.insert(StripSlash(t.parent));
+    impl->frames.insert(StripSlash(t.child));
+  }
   return BagTransforms(std::move(impl));
 }
 

@@ -183,6 +183,7 @@ TEST(BagClouds, TheSelectionPicksFirstEveryBelowLast) {
     EXPECT_EQ(s.Count(10), indices(s).size());
   }
   EXPECT_EQ(ReadBagClouds(path, "/p", {3, 4, 1}, [](BagCloud&) {}), 10u);
+  EXPECT_EQ(CountBagClouds(path, "/p"), 10u);
 }
 
 TEST(BagClouds, BadInputsFailCleanly) {
@@ -192,12 +193,15 @@ TEST(BagClouds, BadInputsFailCleanly) {
     test::Ros1BagWriter writer(path.string(), "lz4");
     writer.WriteString("/chatter", {1, 0}, "hi");
     std::mt19937 rng(3);
+    // A topic whose name holds another's: both are listed.
+    writer.WriteCloud("/points2", RandomMessage(rng, 0));
     writer.WriteCloud("/points", RandomMessage(rng, 0));
   }
   auto none = [](BagCloud&) {};
-  EXPECT_EQ(
-      ThrownMessage([&] { ReadBagClouds(path, "/lidar", {}, none); }),
-      "topic = /lidar: not in " + path.string() + " (its sensor_msgs/PointCloud2 topics: /points)");
+  const std::string not_in = "topic = /lidar: not in " + path.string() +
+                             " (its sensor_msgs/PointCloud2 topics: /points, /points2)";
+  EXPECT_EQ(ThrownMessage([&] { ReadBagClouds(path, "/lidar", {}, none); }), not_in);
+  EXPECT_EQ(ThrownMessage([&] { CountBagClouds(path, "/lidar"); }), not_in);
   EXPECT_EQ(ThrownMessage([&] { ReadBagClouds(path, "/chatter", {}, none); }),
             "topic = /chatter: is of type std_msgs/String, not sensor_msgs/PointCloud2");
   EXPECT_EQ(ThrownMessage([&] {

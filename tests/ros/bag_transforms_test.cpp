@@ -11,6 +11,7 @@
 
 #include "foothold/common/error.h"
 #include "ros/support/ros1_bags.h"
+#include "ros/support/transforms.h"
 #include "support/test_data.h"
 
 namespace foothold {
@@ -18,20 +19,10 @@ namespace {
 
 using internal::ros1::Transform;
 
+// X_parent,child at t_s.
 Transform Make(const std::string& parent, const std::string& child, double t_s,
                const Eigen::Vector3d& p, const Eigen::Quaterniond& q, bool is_static) {
-  Transform t;
-  t.parent = parent;
-  t.child = child;
-  t.stamp = {static_cast<std::uint32_t>(std::floor(t_s)),
-             static_cast<std::uint32_t>(std::llround((t_s - std::floor(t_s)) * 1e9))};
-  for (int i = 0; i < 3; ++i) t.translation[i] = p[i];
-  t.rotation_xyzw[0] = q.x();
-  t.rotation_xyzw[1] = q.y();
-  t.rotation_xyzw[2] = q.z();
-  t.rotation_xyzw[3] = q.w();
-  t.is_static = is_static;
-  return t;
+  return test::TransformOf(parent, child, test::StampAt(t_s), p, q, is_static);
 }
 
 Eigen::Quaterniond Rotation(double angle, const Eigen::Vector3d& axis) {
@@ -59,7 +50,17 @@ class BagTransformsTest : public ::testing::Test {
       writer.WriteTransforms({static_cast<std::uint32_t>(k.t_s), 0},
                              {Make("/odom", "base", k.t_s, k.p, k.q, false)});
     }
-    // What tf2 would refuse: never stored, counted.
+    // A frame that drifts: a transform stamped months after the others, then one at the
+    // others' time (tf2 keeps both only when its cache spans both stamps).
+    writer.WriteTransforms({12, 1},
+                           {Make("odom", "drift", 5e6, {1, 0, 0}, Rotation(0, {0, 0, 1}), false)});
+    writer.WriteTransforms({12, 2},
+                           {Make("odom", "drift", 10.0, {2, 0, 0}, Rotation(0, {0, 0, 1}), false)});
+    // What tf2 would refuse (and print): never stored, counted. A repeat of base at 11 s
+    // (another pose: the first is kept), an unnamed child, a frame its own parent, a NaN, a
+    // quaternion of norm 0.9.
+    writer.WriteTransforms({12, 3},
+                           {Make("odom", "base", 11.0, {9, 9, 9}, Rotation(0, {0, 0, 1}), false)});
     const double nan = std::nan("");
     writer.WriteTransforms(
         {12, 5}, {Make("odom", "", 12.5, {0, 0, 0}, Rotation(0, {0, 0, 1}), false),
@@ -88,13 +89,22 @@ class BagTransformsTest : public ::testing::Test {
 };
 
 TEST_F(BagTransformsTest, PosesBetweenMessagesAreInterpolatedAndComposed) {
+  testing::internal::CaptureStdout();
+  testing::internal::CaptureStderr();
   const BagTransforms tf = BagTransforms::Read(path_);
-  EXPECT_EQ(tf.size(), 4u);
-  EXPECT_EQ(tf.skipped(), 4u);
-  EXPECT_EQ(tf.frames(), (std::vector<std::string>{"base", "camera", "odom"}));
+  EXPECT_EQ(testing::internal::GetCapturedStdout(), "");
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");  // tf2 refused nothing it was given
+  EXPECT_EQ(tf.size(), 6u);
+  EXPECT_EQ(tf.skipped(), 5u);
+  EXPECT_EQ(tf.frames(), (std::vector<std::string>{"base", "camera", "drift", "odom"}));
+  for (const auto& [t_s, x] : {std::pair{10.0, 2.0}, std::pair{5e6, 1.0}}) {
+    const PoseLookup drift = tf.Lookup("odom", "drift", {static_cast<std::uint32_t>(t_s), 0});
+    ASSERT_TRUE(drift.X_TS.has_value()) << drift.error;
+    EXPECT_EQ(drift.X_TS->t().x(), x);
+  }
   for (const double t_s : {10.0, 10.3, 11.0, 11.25, 11.999, 12.0}) {
-    const BagStamp stamp{static_cast<std::uint32_t>(std::floor(t_s)),
-                         static_cast<std::uint32_t>(std::llround((t_s - std::floor(t_s)) * 1e9))};
+    const internal::ros1::Stamp s = test::StampAt(t_s);
+    const BagStamp stamp{s.sec, s.nsec};
     for (const std::string target : {"odom", "/odom"}) {
       const PoseLookup lookup = tf.Lookup(target, "camera", stamp);
       ASSERT_TRUE(lookup.X_TS.has_value()) << t_s << ": " << lookup.error;

@@ -16,6 +16,7 @@
 #include "foothold/io/pose_file.h"
 #include "foothold/ros/bag_clouds.h"
 #include "ros/support/ros1_bags.h"
+#include "ros/support/transforms.h"
 #include "support/run_command.h"
 #include "support/test_data.h"
 
@@ -77,13 +78,14 @@ class BagWalk : public ::testing::Test {
     // base -> camera: a fixed mount; world -> base: the trajectory with the mount taken off.
     const Pose X_BC(Eigen::Vector3d(0.1, -0.2, 0.3), Eigen::Vector3d(0.05, 0.0, 0.4));
     test::Ros1BagWriter writer((*dir_ / "walk.bag").string(), "lz4");
-    writer.WriteTransforms({100, 0}, {Transform("base", "camera", {0, 0}, X_BC, true)});
+    writer.WriteTransforms({100, 0}, {test::TransformOf("base", "camera", {0, 0}, X_BC, true)});
     for (std::uint32_t i = 0; i < 4; ++i) {
       const std::uint32_t k = std::min<std::uint32_t>(i, 2);
       const internal::ros1::Stamp stamp{100 + i, 0};
       if (i < 3) {
         writer.WriteTransforms(
-            stamp, {Transform("world", "base", stamp, trajectory[k].X_WS * X_BC.Inverse(), false)});
+            stamp, {test::TransformOf("world", "base", stamp, trajectory[k].X_WS * X_BC.Inverse(),
+                                      false)});
       }
       const PointCloud cloud = ReadCloud(*dir_ / ("walk/frame-00000" + std::to_string(k) + ".pcd"));
       writer.WriteCloud("/camera/points", Message(cloud, stamp));
@@ -92,23 +94,6 @@ class BagWalk : public ::testing::Test {
   static void TearDownTestSuite() {
     fs::remove_all(*dir_);
     delete dir_;
-  }
-
-  static internal::ros1::Transform Transform(const std::string& parent, const std::string& child,
-                                             internal::ros1::Stamp stamp, const Pose& X,
-                                             bool is_static) {
-    internal::ros1::Transform t;
-    t.parent = parent;
-    t.child = child;
-    t.stamp = stamp;
-    const Eigen::Quaterniond q(X.R());
-    for (int i = 0; i < 3; ++i) t.translation[i] = X.t()[i];
-    t.rotation_xyzw[0] = q.x();
-    t.rotation_xyzw[1] = q.y();
-    t.rotation_xyzw[2] = q.z();
-    t.rotation_xyzw[3] = q.w();
-    t.is_static = is_static;
-    return t;
   }
 
   // An organized float32 x y z message of the cloud, 16 bytes a point.

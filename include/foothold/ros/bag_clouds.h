@@ -42,6 +42,10 @@ struct BagCloud {
   std::string skip_reason;
 };
 
+/// The number of messages on `topic` (read from the bag's index, no message is decoded).
+/// @throws as ReadBagClouds does for the file and the topic.
+std::size_t CountBagClouds(const std::filesystem::path& path, const std::string& topic);
+
 /// Calls `visit` with each selected PointCloud2 message of `topic`, in bag order, one at a time
 /// (a bag of many frames is never held in memory); returns the topic's message count.
 /// A message whose layout DecodePointCloud2 rejects (no x/y/z field, data too short, ...) is

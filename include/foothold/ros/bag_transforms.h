@@ -1,5 +1,5 @@
 // The transforms of a ROS 1 bag (its /tf and /tf_static tf2_msgs/TFMessage messages) in a tf2
-// buffer that spans the whole bag: the sensor's pose at any message's stamp, as tf2 computes it
+// buffer that spans all their stamps: the sensor's pose at any message's stamp, as tf2 computes it
 // (interpolated between the transforms around the stamp; static ones at any time).
 #pragma once
 
@@ -35,7 +35,8 @@ class BagTransforms {
   std::size_t size() const;
   bool empty() const { return size() == 0; }
   /// The transforms tf2 would refuse, not stored: an empty or leading-slash-only frame, a
-  /// frame its own parent, a non-finite value, a quaternion not of unit norm (to 1e-5).
+  /// frame its own parent, a non-finite value, a quaternion not of unit norm (to 1e-5), and a
+  /// second transform of one frame at one stamp (the first is kept). tf2 would print each one.
   std::size_t skipped() const;
   /// Every frame named in the transforms, sorted.
   std::vector<std::string> frames() const;

@@ -1,5 +1,6 @@
 // C++17 (see ros1_bag.h): rosbag_storage and tf2 behind plain types.
 #include "ros1_bag.h"
+#include "ros1_messages.h"
 
 #include <exception>
 
@@ -14,8 +15,6 @@
 
 namespace foothold::internal::ros1 {
 namespace {
-
-Stamp ToStamp(const ros::Time& t) { return {t.sec, t.nsec}; }
 
 // Runs `f`, turning rosbag's and ROS's exceptions into BagError.
 template <typename F>
@@ -50,11 +49,11 @@ std::size_t Bag::messages() const {
 }
 
 Stamp Bag::begin_time() const {
-  return Guarded([&] { return ToStamp(rosbag::View(impl_->bag).getBeginTime()); });
+  return Guarded([&] { return FromRosTime(rosbag::View(impl_->bag).getBeginTime()); });
 }
 
 Stamp Bag::end_time() const {
-  return Guarded([&] { return ToStamp(rosbag::View(impl_->bag).getEndTime()); });
+  return Guarded([&] { return FromRosTime(rosbag::View(impl_->bag).getEndTime()); });
 }
 
 std::vector<Connection> Bag::connections() const {
@@ -80,25 +79,10 @@ void Bag::ForEachCloud(const std::string& topic, const std::function<bool(std::s
     for (const rosbag::MessageInstance& m : rosbag::View(impl_->bag, rosbag::TopicQuery(topic))) {
       const std::size_t k = index++;
       if (!want(k)) continue;
-      Cloud cloud;
-      cloud.bag_time = ToStamp(m.getTime());
-      cloud.md5sum = m.getMD5Sum();
       const sensor_msgs::PointCloud2::ConstPtr msg = m.instantiate<sensor_msgs::PointCloud2>();
-      if (msg != nullptr) {
-        cloud.instantiated = true;
-        cloud.stamp = ToStamp(msg->header.stamp);
-        cloud.frame_id = msg->header.frame_id;
-        cloud.height = msg->height;
-        cloud.width = msg->width;
-        for (const sensor_msgs::PointField& f : msg->fields) {
-          cloud.fields.push_back({f.name, f.offset, f.datatype, f.count});
-        }
-        cloud.is_bigendian = msg->is_bigendian != 0;
-        cloud.is_dense = msg->is_dense != 0;
-        cloud.point_step = msg->point_step;
-        cloud.row_step = msg->row_step;
-        cloud.data = msg->data;
-      }
+      Cloud cloud = msg != nullptr ? FromMessage(*msg) : Cloud();
+      cloud.bag_time = FromRosTime(m.getTime());
+      cloud.md5sum = m.getMD5Sum();
       visit(k, cloud);
     }
   });
@@ -112,19 +96,7 @@ void Bag::ForEachTransform(const std::function<void(const Transform&)>& visit) c
         const tf2_msgs::TFMessage::ConstPtr msg = m.instantiate<tf2_msgs::TFMessage>();
         if (msg == nullptr) continue;
         for (const geometry_msgs::TransformStamped& t : msg->transforms) {
-          Transform out;
-          out.parent = t.header.frame_id;
-          out.child = t.child_frame_id;
-          out.stamp = ToStamp(t.header.stamp);
-          out.translation[0] = t.transform.translation.x;
-          out.translation[1] = t.transform.translation.y;
-          out.translation[2] = t.transform.translation.z;
-          out.rotation_xyzw[0] = t.transform.rotation.x;
-          out.rotation_xyzw[1] = t.transform.rotation.y;
-          out.rotation_xyzw[2] = t.transform.rotation.z;
-          out.rotation_xyzw[3] = t.transform.rotation.w;
-          out.is_static = is_static;
-          visit(out);
+          visit(FromMessage(t, is_static));
         }
       }
     }
@@ -141,35 +113,13 @@ TfBuffer::TfBuffer(double cache_s) : impl_(std::make_unique<Impl>(cache_s)) {}
 TfBuffer::~TfBuffer() = default;
 
 bool TfBuffer::Set(const Transform& t) {
-  geometry_msgs::TransformStamped m;
-  m.header.frame_id = t.parent;
-  m.header.stamp = ros::Time(t.stamp.sec, t.stamp.nsec);
-  m.child_frame_id = t.child;
-  m.transform.translation.x = t.translation[0];
-  m.transform.translation.y = t.translation[1];
-  m.transform.translation.z = t.translation[2];
-  m.transform.rotation.x = t.rotation_xyzw[0];
-  m.transform.rotation.y = t.rotation_xyzw[1];
-  m.transform.rotation.z = t.rotation_xyzw[2];
-  m.transform.rotation.w = t.rotation_xyzw[3];
-  return impl_->buffer.setTransform(m, "bag", t.is_static);
+  return impl_->buffer.setTransform(ToMessage(t), "bag", t.is_static);
 }
 
 bool TfBuffer::Lookup(const std::string& target, const std::string& source, const Stamp& stamp,
                       Transform* out, std::string* error) const {
   try {
-    const geometry_msgs::TransformStamped t =
-        impl_->buffer.lookupTransform(target, source, ros::Time(stamp.sec, stamp.nsec));
-    out->parent = target;
-    out->child = source;
-    out->stamp = stamp;
-    out->translation[0] = t.transform.translation.x;
-    out->translation[1] = t.transform.translation.y;
-    out->translation[2] = t.transform.translation.z;
-    out->rotation_xyzw[0] = t.transform.rotation.x;
-    out->rotation_xyzw[1] = t.transform.rotation.y;
-    out->rotation_xyzw[2] = t.transform.rotation.z;
-    out->rotation_xyzw[3] = t.transform.rotation.w;
+    *out = FromMessage(impl_->buffer.lookupTransform(target, source, ToRosTime(stamp)), false);
     return true;
   } catch (const tf2::TransformException& e) {
     *error = e.what();

@@ -7,6 +7,8 @@
 #include <std_msgs/String.h>
 #include <tf2_msgs/TFMessage.h>
 
+#include "ros/ros1/ros1_messages.h"
+
 namespace foothold::test {
 
 struct Ros1BagWriter::Impl {
@@ -27,25 +29,7 @@ Ros1BagWriter::~Ros1BagWriter() {
 }
 
 void Ros1BagWriter::WriteCloud(const std::string& topic, const internal::ros1::Cloud& c) {
-  sensor_msgs::PointCloud2 msg;
-  msg.header.stamp = ros::Time(c.stamp.sec, c.stamp.nsec);
-  msg.header.frame_id = c.frame_id;
-  msg.height = c.height;
-  msg.width = c.width;
-  for (const internal::ros1::Field& f : c.fields) {
-    sensor_msgs::PointField field;
-    field.name = f.name;
-    field.offset = f.offset;
-    field.datatype = f.datatype;
-    field.count = f.count;
-    msg.fields.push_back(field);
-  }
-  msg.is_bigendian = c.is_bigendian;
-  msg.is_dense = c.is_dense;
-  msg.point_step = c.point_step;
-  msg.row_step = c.row_step;
-  msg.data = c.data;
-  impl_->bag.write(topic, ros::Time(c.bag_time.sec, c.bag_time.nsec), msg);
+  impl_->bag.write(topic, internal::ros1::ToRosTime(c.bag_time), internal::ros1::ToMessage(c));
 }
 
 void Ros1BagWriter::WriteTransforms(const internal::ros1::Stamp& bag_time,
@@ -53,28 +37,17 @@ void Ros1BagWriter::WriteTransforms(const internal::ros1::Stamp& bag_time,
   tf2_msgs::TFMessage msg;
   bool is_static = false;
   for (const internal::ros1::Transform& t : transforms) {
-    geometry_msgs::TransformStamped m;
-    m.header.frame_id = t.parent;
-    m.header.stamp = ros::Time(t.stamp.sec, t.stamp.nsec);
-    m.child_frame_id = t.child;
-    m.transform.translation.x = t.translation[0];
-    m.transform.translation.y = t.translation[1];
-    m.transform.translation.z = t.translation[2];
-    m.transform.rotation.x = t.rotation_xyzw[0];
-    m.transform.rotation.y = t.rotation_xyzw[1];
-    m.transform.rotation.z = t.rotation_xyzw[2];
-    m.transform.rotation.w = t.rotation_xyzw[3];
-    msg.transforms.push_back(m);
+    msg.transforms.push_back(internal::ros1::ToMessage(t));
     is_static = t.is_static;
   }
-  impl_->bag.write(is_static ? "/tf_static" : "/tf", ros::Time(bag_time.sec, bag_time.nsec), msg);
+  impl_->bag.write(is_static ? "/tf_static" : "/tf", internal::ros1::ToRosTime(bag_time), msg);
 }
 
 void Ros1BagWriter::WriteString(const std::string& topic, const internal::ros1::Stamp& bag_time,
                                 const std::string& text) {
   std_msgs::String msg;
   msg.data = text;
-  impl_->bag.write(topic, ros::Time(bag_time.sec, bag_time.nsec), msg);
+  impl_->bag.write(topic, internal::ros1::ToRosTime(bag_time), msg);
 }
 
 std::vector<std::vector<std::array<float, 3>>> ReadXyzWithRosIterator(const std::string& path,
