@@ -58,6 +58,11 @@ std::size_t CountBagFrames(const std::string& path, const BagInput& input);
 BagCounts ForEachBagFrame(const std::string& path, const BagInput& input,
                           const std::function<void(BagFrame&)>& visit);
 
+/// For `foothold map`: a bag whose clouds are not in one world frame needs --world-frame.
+/// @throws CLI::ValidationError naming --world-frame, and the bag's tf frames, when the bag has
+///     transforms and no world frame was given.
+void RequireWorldFrameForPosedBag(const std::string& path, const BagInput& input);
+
 /// The summary line of the counts, e.g. "used 3 of 4 messages on /points (1 skipped: no
 /// pose in odom: ...)".
 std::string DescribeBagCounts(const BagInput& input, const BagCounts& counts);

@@ -23,6 +23,8 @@ BagCounts ForEachBagFrame(const std::string& path, const BagInput&,
   NoRos(path);
 }
 
+void RequireWorldFrameForPosedBag(const std::string& path, const BagInput&) { NoRos(path); }
+
 void PrintBagInfo(const std::string& path, bool) { NoRos(path); }
 
 }  // namespace foothold::cli

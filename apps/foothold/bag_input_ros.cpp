@@ -89,6 +89,17 @@ BagCounts ForEachBagFrame(const std::string& path, const BagInput& input,
   return counts;
 }
 
+void RequireWorldFrameForPosedBag(const std::string& path, const BagInput& input) {
+  if (!input.world_frame.empty()) return;
+  const BagTransforms tf = BagTransforms::Read(path);
+  if (tf.empty()) return;
+  std::string frames;
+  for (const std::string& f : tf.frames()) frames += (frames.empty() ? "" : ", ") + f;
+  throw CLI::ValidationError("--world-frame", path + " has transforms (frames " + frames +
+                                                  "): name the world frame its clouds are "
+                                                  "posed in, e.g. --world-frame odom");
+}
+
 void PrintBagInfo(const std::string& path, bool json) {
   const BagInfo info = ReadBagInfo(path);
   if (json) {

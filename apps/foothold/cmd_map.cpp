@@ -112,9 +112,11 @@ std::vector<std::optional<Pose>> FramePoses(const MapArgs& args) {
 }
 
 // Adds a bag's frames: each in --world-frame by the bag's tf, or, without --world-frame, as it
-// is (a bag without transforms holds clouds in one world frame).
+// is (a bag without transforms holds clouds in one world frame; one with transforms needs
+// --world-frame).
 template <typename Add>
 void AddBag(const MapArgs& args, const std::string& path, Add& add) {
+  RequireWorldFrameForPosedBag(path, args.bag);
   const BagCounts counts = ForEachBagFrame(path, args.bag, [&](BagFrame& frame) {
     const std::string name = path + " #" + std::to_string(frame.index);
     add(frame.cloud_S, frame.X_WS.value_or(Pose()), name, name);
@@ -142,6 +144,14 @@ void RunMap(const MapArgs& args) {
   const std::vector<std::optional<Pose>> poses = FramePoses(args);
   Mapper mapper(*foot, options);
   const bool views = !args.view.empty() || !args.png.empty();
+  // The views hold at most about kHtmlViewMaxPoints points of all the frames: a bag counts its
+  // selected messages.
+  std::size_t view_frames = 0;
+  if (views) {
+    for (const std::string& path : args.clouds) {
+      view_frames += IsBagPath(path) ? CountBagFrames(path, args.bag) : 1;
+    }
+  }
   PointCloud view_cloud;
   nlohmann::json updates = nlohmann::json::array();
   double seconds = 0.0;
@@ -152,8 +162,8 @@ void RunMap(const MapArgs& args) {
     const double frame_s = u.transform_s + u.pipeline_timings.total_s + u.fusion_s;
     seconds += frame_s;
     if (views) {
-      const std::size_t stride = std::max<std::size_t>(
-          1, args.clouds.size() * CountValidPoints(cloud) / kHtmlViewMaxPoints + 1);
+      const std::size_t stride =
+          std::max<std::size_t>(1, view_frames * CountValidPoints(cloud) / kHtmlViewMaxPoints + 1);
       AppendViewPoints(TransformCloud(cloud, X_WS), stride, &view_cloud);
     }
     nlohmann::json update = MapUpdateToJson(u);
@@ -222,10 +232,12 @@ void RegisterMap(CLI::App& app) {
       "each frame's footholds fused into the map, a surface seen again kept once, what a frame "
       "shows changed replaced, and only the region around the latest sensor pose kept");
   AddCloudInputs(cmd, &args->clouds, &args->cloud);
-  AddBagOptions(cmd, &args->bag,
-                "For a bag: the world frame (e.g. odom, map): each cloud's pose in it at its "
-                "stamp from the bag's /tf and /tf_static, up its +z; a message without that pose "
-                "is skipped. Without it, a bag's clouds are taken as already in one world frame");
+  AddBagOptions(
+      cmd, &args->bag,
+      "For a bag: the world frame (e.g. odom, map): each cloud's pose in it at its "
+      "stamp from the bag's /tf and /tf_static, up its +z; a message without that pose "
+      "is skipped. A bag without transforms may leave it out: its clouds are then taken as "
+      "already in one world frame");
   cmd->add_option("--foot", args->foot, "The foot: rect:LxW or sphere:R (m)");
   cmd->add_option("--poses", args->poses,
                   "TUM RGB-D trajectory (timestamp tx ty tz qx qy qz qw: the sensor in the "

@@ -198,6 +198,11 @@ TEST_F(BagWalk, BadBagArgumentsFailCleanly) {
   r = Cli("map " + bag + foot + "--topic /camera/points --world-frame moon");
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_NE(r.err.find("no frame to map"), std::string::npos) << r.err;
+  r = Cli("map " + bag + foot + "--topic /camera/points");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("has transforms (frames base, camera, world): name the world frame"),
+            std::string::npos)
+      << r.err;
   r = Cli("info " + Path("missing.bag"));
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_NE(r.err.find("missing.bag: no such file"), std::string::npos) << r.err;

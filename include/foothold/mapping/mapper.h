@@ -160,6 +160,7 @@ class Mapper {
  private:
   struct Entry;
   struct Store;
+  class Fusion;
 
   std::unique_ptr<Foot> foot_;
   MapperOptions options_;
