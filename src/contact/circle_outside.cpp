@@ -63,8 +63,13 @@ void AddEdgeArc(OutsideArcs& out, Eigen::Vector2d v, Eigen::Vector2d w, Eigen::V
                                    dx.hi * ey.lo + dx.lo * ey.hi - dy.hi * ex.lo - dy.lo * ex.hi);
   const DoubleDouble e2 = Add(Square(ex), Square(ey));  // |e|^2
   const double length = std::sqrt(e2.value());
-  // r and c (= cross / |e|, |e| in [1/2, 2)) scaled to a larger one in [1, 2).
-  const int kc = -std::ilogb(std::max(r, std::abs(cross_m.hi / length)));
+  // r and c (= cross / |e|, |e| in [1/2, 2)) scaled to a larger one in [1, 2). Where both are 0
+  // (a foot that the scaling above took below the smallest double, on the line) the circle is a
+  // point on the line: never beyond it (found by fuzz/contact_fuzzer.cpp: ilogb(0) is INT_MIN,
+  // whose negation overflowed).
+  const double larger = std::max(r, std::abs(cross_m.hi / length));
+  if (larger == 0.0) return;
+  const int kc = -std::ilogb(larger);
   const DoubleDouble cross = Scaled(cross_m, kc);
   r = std::ldexp(r, kc);
   r2 = ScaledSquare(r2, r, kc);

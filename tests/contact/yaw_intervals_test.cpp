@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <random>
 #include <sstream>
 #include <string>
@@ -618,6 +619,21 @@ TEST(RectangleYawIntervals, BoundariesBeyondTheDoubleRangeGiveTheYawsOfTheirShap
         EXPECT_NEAR(scaled[i].lo, unit[i].lo, 1e-12);
         EXPECT_NEAR(scaled[i].hi, unit[i].hi, 1e-12);
       }
+    }
+  }
+}
+
+// Found by fuzz/contact_fuzzer.cpp: a foot of the smallest double's size on an edge line of a
+// rectangle near the largest double. Scaling the lengths down to keep the edge finite took the
+// foot to 0, on the line, and the next scaling negated ilogb(0) = INT_MIN (undefined behaviour,
+// caught by the sanitizer build). The documented range is far from here, so only a well-formed
+// answer is asked for.
+TEST(RectangleYawIntervals, FootScaledToAPointOnAnEdgeLineIsWellFormed) {
+  const double tiny = std::numeric_limits<double>::denorm_min();
+  const Boundary b = Boundary::Rectangle(0x1.fffffffffffffp+1021, 1.0);
+  for (const Eigen::Vector2d& offset : {Eigen::Vector2d(0.0, 1.0), Eigen::Vector2d(0.0, -1.0)}) {
+    for (const YawInterval& i : RectangleYawIntervals(b, tiny, tiny, offset)) {
+      EXPECT_TRUE(0 <= i.lo && i.lo <= i.hi && i.hi <= 2 * M_PI);
     }
   }
 }
