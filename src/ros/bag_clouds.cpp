@@ -9,6 +9,7 @@
 #include "foothold/cloud/point_cloud2.h"
 #include "foothold/common/error.h"
 #include "ros/bag_file.h"
+#include "ros/ros1_convert.h"
 
 namespace foothold {
 

@@ -19,23 +19,4 @@ void ReadBag(const std::filesystem::path& path, const std::function<void(const r
   }
 }
 
-std::vector<PointCloud2Field> ToPointCloud2Fields(const std::vector<ros1::Field>& fields) {
-  std::vector<PointCloud2Field> out;
-  out.reserve(fields.size());
-  for (const ros1::Field& f : fields) out.push_back({f.name, f.offset, f.datatype, f.count});
-  return out;
-}
-
-PointCloud2Message ToPointCloud2Message(const ros1::Cloud& cloud) {
-  PointCloud2Message message;
-  message.height = cloud.height;
-  message.width = cloud.width;
-  message.fields = ToPointCloud2Fields(cloud.fields);
-  message.is_bigendian = cloud.is_bigendian;
-  message.point_step = cloud.point_step;
-  message.row_step = cloud.row_step;
-  message.data = cloud.data;
-  return message;
-}
-
 }  // namespace foothold::internal

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "ros/bag_file.h"
+#include "ros/ros1_convert.h"
 
 namespace foothold {
 

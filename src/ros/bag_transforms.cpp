@@ -6,9 +6,8 @@
 #include <utility>
 #include <vector>
 
-#include <Eigen/Geometry>
-
 #include "ros/bag_file.h"
+#include "ros/ros1_convert.h"
 
 namespace foothold {
 
@@ -108,11 +107,7 @@ PoseLookup BagTransforms::Lookup(const std::string& target, const std::string& s
                             &out.error)) {
     return out;
   }
-  const double* q = t.rotation_xyzw;
-  const Eigen::Quaterniond q_TS(q[3], q[0], q[1], q[2]);
-  out.X_TS =
-      Pose::FromRotation(q_TS.normalized().toRotationMatrix(),
-                         Eigen::Vector3d(t.translation[0], t.translation[1], t.translation[2]));
+  out.X_TS = internal::ToPose(t);
   return out;
 }
 
