@@ -14,6 +14,7 @@
 #include "foothold/geometry/pose.h"
 #include "foothold/scene/depth_camera.h"
 #include "view/map_geometry.h"
+#include "view/palette.h"
 #include "view/raster.h"
 
 namespace foothold {
@@ -23,14 +24,9 @@ constexpr int kSupersample = 2;
 constexpr double kDegree = std::numbers::pi / 180.0;
 constexpr double kFieldOfView = 45.0 * kDegree;
 constexpr internal::Rgb kBackground{243, 243, 239};
-constexpr internal::Rgb kPatchRed{212, 42, 30};
 constexpr internal::Rgb kPatchEdge{110, 13, 7};
-constexpr internal::Rgb kSoleGreen{34, 170, 58};
 constexpr internal::Rgb kSoleEdge{11, 90, 25};
-constexpr internal::Rgb kLeftBlue{47, 111, 223};     // a plan's left-foot soles
-constexpr internal::Rgb kRightOrange{240, 140, 30};  // a plan's right-foot soles
 constexpr internal::Rgb kLabelWhite{255, 255, 255};
-constexpr internal::Rgb kPointYellow{255, 212, 0};
 constexpr internal::Rgb kPointEdge{60, 50, 0};
 
 // The digits 0-9 as 3 x 5 bitmaps, a row of 3 bits (most significant: left) each.
@@ -176,7 +172,7 @@ class Painter {
   void Dot(const Eigen::Vector3d& p_W, double radius_px) {
     if (const auto p = camera_.Project(p_W, near_)) {
       raster_.Disc(p->x(), p->y(), radius_px + kSupersample, kPointEdge);
-      raster_.Disc(p->x(), p->y(), radius_px, kPointYellow);
+      raster_.Disc(p->x(), p->y(), radius_px, internal::kPointYellow);
     }
   }
 
@@ -281,7 +277,7 @@ void WritePngView(const std::filesystem::path& path, const PointCloud& cloud,
   for (std::size_t i = 0; i < patches.size(); ++i) {
     if (patches[i]) {
       const internal::WorldMesh mesh = internal::PatchMesh(*patches[i], lift);
-      painter.Mesh(mesh, kPatchRed, true);
+      painter.Mesh(mesh, internal::kPatchRed, true);
       painter.Outline(mesh, kPatchEdge);
     }
     const std::optional<Pose> X_WS = internal::ContactPose(entries[i]);
@@ -291,9 +287,9 @@ void WritePngView(const std::filesystem::path& path, const PointCloud& cloud,
         entry.is_object() && entry.contains("side") && entry["side"].is_string()
             ? entry["side"].get<std::string>()
             : "";
-    const internal::Rgb sole_color = side == "left"    ? kLeftBlue
-                                     : side == "right" ? kRightOrange
-                                                       : kSoleGreen;
+    const internal::Rgb sole_color = side == "left"    ? internal::kLeftBlue
+                                     : side == "right" ? internal::kRightOrange
+                                                       : internal::kSoleGreen;
     if (X_WS && foot && !ball) {
       const internal::WorldMesh sole = internal::SoleMesh(*foot, *X_WS, 1.5 * lift);
       painter.Mesh(sole, sole_color, false);

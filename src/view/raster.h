@@ -7,11 +7,9 @@
 
 #include <Eigen/Core>
 
-namespace foothold::internal {
+#include "view/palette.h"
 
-struct Rgb {
-  std::uint8_t r = 0, g = 0, b = 0;
-};
+namespace foothold::internal {
 
 /// An image with a z-buffer. Vertices are (x, y, 1/z): pixel coordinates (x right, y down,
 /// pixel centres at +0.5) and the inverse of the camera depth z > 0, which is linear in screen
