@@ -39,8 +39,20 @@ elseif(FOOTHOLD_BUILD_ROS STREQUAL "AUTO")
 elseif(NOT FOOTHOLD_BUILD_ROS STREQUAL "OFF")
   message(FATAL_ERROR "FOOTHOLD_BUILD_ROS = ${FOOTHOLD_BUILD_ROS}: must be AUTO, ON or OFF")
 endif()
-if(FOOTHOLD_WITH_ROS)
-  message(STATUS "ROS 1: found (foothold::ros: bags in the CLI)")
+# foothold_node needs roscpp too (Ros1::node), and the views (its markers).
+set(FOOTHOLD_WITH_ROS_NODE OFF)
+if(FOOTHOLD_WITH_ROS AND Ros1_NODE_FOUND AND FOOTHOLD_BUILD_VIEWER)
+  set(FOOTHOLD_WITH_ROS_NODE ON)
+elseif(FOOTHOLD_BUILD_ROS STREQUAL "ON")
+  message(FATAL_ERROR "FOOTHOLD_BUILD_ROS=ON: foothold_node needs roscpp, tf2_ros and "
+                      "visualization_msgs (scripts/setup.sh installs them) and "
+                      "FOOTHOLD_BUILD_VIEWER=ON")
+endif()
+if(FOOTHOLD_WITH_ROS_NODE)
+  message(STATUS "ROS 1: found (foothold::ros: bags in the CLI; foothold_node)")
+elseif(FOOTHOLD_WITH_ROS)
+  message(STATUS "ROS 1: found (foothold::ros: bags in the CLI); foothold_node not built: "
+                 "roscpp, tf2_ros or visualization_msgs missing, or FOOTHOLD_BUILD_VIEWER=OFF")
 else()
   message(STATUS "ROS 1: not built (FOOTHOLD_BUILD_ROS=${FOOTHOLD_BUILD_ROS}; scripts/setup.sh "
                  "installs Debian's ROS 1 packages): no bags")
@@ -169,6 +181,35 @@ elseif(FOOTHOLD_BUILD_CLI)
     target_link_libraries(foothold_cli PRIVATE foothold_ros)
   endif()
   target_compile_definitions(foothold_cli PRIVATE FOOTHOLD_VERSION="${PROJECT_VERSION}")
+endif()
+
+# foothold_node (apps/foothold_node/): its ROS side (ros1/) is C++17 behind a header of plain
+# types, like src/ros/ros1/; the rest, a library the tests link too, is C++20.
+if(FOOTHOLD_WITH_ROS_NODE)
+  add_library(foothold_node_core STATIC apps/foothold_node/frame_processor.cpp
+                                        apps/foothold_node/node_options.cpp)
+  foothold_set_target_options(foothold_node_core)
+  target_include_directories(foothold_node_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/apps/foothold_node)
+  target_link_libraries(foothold_node_core PUBLIC foothold)
+  add_library(foothold_node_ros1 OBJECT apps/foothold_node/ros1/node_io.cpp)
+  foothold_set_target_options(foothold_node_ros1 STANDARD 17)
+  target_include_directories(foothold_node_ros1 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/apps/foothold_node
+                                                        ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(foothold_node_ros1 PRIVATE Ros1::node)
+  add_executable(foothold_node apps/foothold_node/main.cpp $<TARGET_OBJECTS:foothold_node_ros1>)
+  foothold_set_target_options(foothold_node)
+  # main.cpp converts the doorway's plain types with src/ros/ros1_convert.h (foothold_ros).
+  target_include_directories(foothold_node PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(foothold_node PRIVATE foothold_node_core foothold_ros Ros1::node
+                                              Threads::Threads)
+  # The ROS package "foothold" in the build tree, build/ros/foothold/: its manifest, the launch
+  # file and the node (roslaunch finds it with ROS_PACKAGE_PATH=build/ros).
+  set(FOOTHOLD_ROS_PACKAGE_DIR "${PROJECT_BINARY_DIR}/ros/foothold")
+  configure_file(apps/foothold_node/package.xml.in "${FOOTHOLD_ROS_PACKAGE_DIR}/package.xml" @ONLY)
+  configure_file(apps/foothold_node/launch/foothold.launch
+                 "${FOOTHOLD_ROS_PACKAGE_DIR}/launch/foothold.launch" COPYONLY)
+  set_target_properties(foothold_node PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                                                 "${FOOTHOLD_ROS_PACKAGE_DIR}")
 endif()
 
 # cmake --install: library, headers, CLI, CMake package and pkg-config file (cmake/Install.cmake).

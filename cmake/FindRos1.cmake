@@ -3,7 +3,10 @@
 # libgeometry-msgs-dev; scripts/setup.sh installs them) and defines, when all are found,
 #   Ros1::bag   rosbag_storage, tf2, rostime, cpp_common, roscpp_serialization, console_bridge:
 #               reading bags and their transforms (src/ros/)
-# and sets Ros1_FOUND. Debian's catkin CMake configs need catkin and ament to load, and its
+# and sets Ros1_FOUND; and, when roscpp, tf2_ros and visualization_msgs are found too (apt:
+# libroscpp-dev, libtf2-ros-dev, libvisualization-msgs-dev),
+#   Ros1::node  roscpp, rosconsole, tf2_ros and the message headers: foothold_node
+# and sets Ros1_NODE_FOUND. Debian's catkin CMake configs need catkin and ament to load, and its
 # pkg-config files name packages that have no .pc file (pluginlib, geometry_msgs), so the headers
 # and libraries are found one by one here instead.
 include(FindPackageHandleStandardArgs)
@@ -42,5 +45,34 @@ if(Ros1_FOUND AND NOT TARGET Ros1::bag)
     "${Ros1_INCLUDE_DIR};${Ros1_PLUGINLIB_INCLUDE_DIR};${Ros1_CLASS_LOADER_INCLUDE_DIR};${Ros1_RCPPUTILS_INCLUDE_DIR};${Ros1_RCUTILS_INCLUDE_DIR};${Ros1_AMENT_INDEX_INCLUDE_DIR}")
   foreach(name ${Ros1_BAG_LIBRARY_NAMES})
     target_link_libraries(Ros1::bag INTERFACE "${Ros1_${name}_LIBRARY}")
+  endforeach()
+endif()
+
+# The node's part: roscpp and its tf2 listener, and the markers' and the map's messages.
+find_path(Ros1_ROSCPP_INCLUDE_DIR ros/ros.h)
+find_path(Ros1_TF2_ROS_INCLUDE_DIR tf2_ros/transform_listener.h)
+find_path(Ros1_VISUALIZATION_MSGS_INCLUDE_DIR visualization_msgs/MarkerArray.h)
+find_path(Ros1_STD_MSGS_INCLUDE_DIR std_msgs/String.h)
+set(Ros1_NODE_LIBRARY_NAMES roscpp rosconsole xmlrpcpp tf2_ros boost_system boost_thread)
+set(Ros1_NODE_LIBRARY_VARS "")
+foreach(name ${Ros1_NODE_LIBRARY_NAMES})
+  find_library(Ros1_${name}_LIBRARY ${name})
+  list(APPEND Ros1_NODE_LIBRARY_VARS Ros1_${name}_LIBRARY)
+endforeach()
+set(Ros1_NODE_FOUND FALSE)
+if(Ros1_FOUND AND Ros1_ROSCPP_INCLUDE_DIR AND Ros1_TF2_ROS_INCLUDE_DIR AND
+   Ros1_VISUALIZATION_MSGS_INCLUDE_DIR AND Ros1_STD_MSGS_INCLUDE_DIR)
+  set(Ros1_NODE_FOUND TRUE)
+  foreach(var ${Ros1_NODE_LIBRARY_VARS})
+    if(NOT ${var})
+      set(Ros1_NODE_FOUND FALSE)
+    endif()
+  endforeach()
+endif()
+if(Ros1_NODE_FOUND AND NOT TARGET Ros1::node)
+  add_library(Ros1::node INTERFACE IMPORTED)
+  target_link_libraries(Ros1::node INTERFACE Ros1::bag)
+  foreach(name ${Ros1_NODE_LIBRARY_NAMES})
+    target_link_libraries(Ros1::node INTERFACE "${Ros1_${name}_LIBRARY}")
   endforeach()
 endif()

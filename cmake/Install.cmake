@@ -3,6 +3,7 @@
 #                                                     it compiles only where PCL is installed)
 #   <prefix>/<libdir>/libfoothold.a (or .so)
 #   <prefix>/bin/foothold                            the CLI (FOOTHOLD_BUILD_CLI)
+#   <prefix>/bin/foothold_node, <prefix>/share/foothold/   the ROS 1 node and its package
 #   <prefix>/<libdir>/cmake/foothold/                find_package(foothold) -> foothold::foothold
 #   <prefix>/<libdir>/pkgconfig/foothold.pc          pkg-config --cflags --libs foothold
 # Both package files are relocatable: they find the prefix from their own location, so
@@ -23,6 +24,22 @@ install(DIRECTORY "${PROJECT_SOURCE_DIR}/include/foothold"
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
 if(TARGET foothold_cli)
   install(TARGETS foothold_cli EXPORT footholdTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+
+# foothold_node and its ROS package (roslaunch foothold foothold.launch, with
+# ROS_PACKAGE_PATH=<prefix>/share): <prefix>/share/foothold/{package.xml, launch/, foothold_node
+# (a link to <prefix>/bin/foothold_node, where roslaunch looks for it)}.
+if(TARGET foothold_node)
+  install(TARGETS foothold_node RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(FILES "${PROJECT_BINARY_DIR}/ros/foothold/package.xml"
+    DESTINATION ${CMAKE_INSTALL_DATADIR}/foothold)
+  install(FILES "${PROJECT_SOURCE_DIR}/apps/foothold_node/launch/foothold.launch"
+    DESTINATION ${CMAKE_INSTALL_DATADIR}/foothold/launch)
+  file(RELATIVE_PATH FOOTHOLD_NODE_LINK "/prefix/${CMAKE_INSTALL_DATADIR}/foothold"
+       "/prefix/${CMAKE_INSTALL_BINDIR}/foothold_node")
+  install(CODE "file(CREATE_LINK \"${FOOTHOLD_NODE_LINK}\"
+    \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/foothold/foothold_node\"
+    SYMBOLIC)")
 endif()
 
 install(EXPORT footholdTargets NAMESPACE foothold:: FILE footholdTargets.cmake

@@ -42,6 +42,10 @@ case "$mode" in
       # bags with rosbag; pluginlib-dev for rosbag's headers, which Debian's package omits
       librosbag-storage-dev pluginlib-dev libtf2-dev libtf2-msgs-dev libsensor-msgs-dev
       libstd-msgs-dev libgeometry-msgs-dev
+      # foothold_node (apps/foothold_node/), and its end-to-end test: a master, roslaunch,
+      # rosbag play and a rospy listener (rospy needs netifaces, which its package omits)
+      libroscpp-dev libtf2-ros-dev libvisualization-msgs-dev python3-rosmaster python3-roslaunch
+      python3-rosbag python3-rospy python3-netifaces python3-visualization-msgs
     )
     ;;
   *)

@@ -60,6 +60,10 @@ foreach(source ${TEST_SOURCES})
   if(name MATCHES "^ros_" AND NOT TARGET foothold_ros)
     continue()  # ROS 1 is not built (FOOTHOLD_BUILD_ROS)
   endif()
+  if(name MATCHES "^node_" AND NOT name MATCHES "_threads_test$" AND
+     NOT TARGET foothold_node_core)
+    continue()  # foothold_node is not built (its threads tests test header-only parts)
+  endif()
   if(name MATCHES "_pcl_test$" AND (NOT PCL_FOUND OR FOOTHOLD_SANITIZE))
     # PCL is only a peer to compare against; its comparisons run in the plain build.
     message(STATUS "PCL not found or sanitized build: skipping ${name}")
@@ -81,12 +85,48 @@ foreach(source ${TEST_SOURCES})
   if(name MATCHES "^ros_")
     target_link_libraries(${name} PRIVATE foothold_test_ros1)
   endif()
+  if(name MATCHES "^node_")
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/apps/foothold_node)
+    if(TARGET foothold_node_core)
+      target_link_libraries(${name} PRIVATE foothold_node_core)
+    endif()
+  endif()
   if(name MATCHES "^cli_|^ros_cli_")
     add_dependencies(${name} foothold_cli)
     target_compile_definitions(${name} PRIVATE FOOTHOLD_CLI_PATH="$<TARGET_FILE:foothold_cli>")
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
+
+# foothold_node end to end (tests/node/test_foothold_node.py): a ROS master, the node, and the
+# real bag played into it, with Debian's python3 (rospy, rosbag; scripts/setup.sh installs them).
+if(TARGET foothold_node)
+  find_program(FOOTHOLD_ROS_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  find_program(FOOTHOLD_ROSMASTER rosmaster)
+  find_program(FOOTHOLD_ROSBAG rosbag)
+  find_program(FOOTHOLD_ROSLAUNCH roslaunch)
+  set(rc 1)
+  if(FOOTHOLD_ROS_PYTHON AND FOOTHOLD_ROSMASTER AND FOOTHOLD_ROSBAG AND FOOTHOLD_ROSLAUNCH)
+    execute_process(COMMAND ${FOOTHOLD_ROS_PYTHON} -c
+                            "import pytest, rospy, rosbag, roslaunch, std_msgs.msg, visualization_msgs.msg"
+                    RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+  endif()
+  if(rc EQUAL 0)
+    add_test(NAME node_foothold_node_e2e
+      COMMAND ${FOOTHOLD_ROS_PYTHON} -m pytest -q -p no:cacheprovider
+              ${CMAKE_CURRENT_SOURCE_DIR}/node/test_foothold_node.py
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(node_foothold_node_e2e PROPERTIES TIMEOUT 300 ENVIRONMENT
+      "FOOTHOLD_NODE_PATH=$<TARGET_FILE:foothold_node>;FOOTHOLD_ROS_PACKAGE_PATH=${PROJECT_BINARY_DIR}/ros;FOOTHOLD_CLI_PATH=$<TARGET_FILE:foothold_cli>;FOOTHOLD_DEFAULT_REAL_DATA=${FOOTHOLD_REAL_DATA_DIR};PYTHONDONTWRITEBYTECODE=1")
+  elseif(FOOTHOLD_BUILD_ROS STREQUAL "ON")
+    message(FATAL_ERROR "FOOTHOLD_BUILD_ROS=ON: foothold_node's test needs rosmaster, rosbag, "
+                        "roslaunch and Debian's python3 with pytest, rospy, rosbag, std_msgs and "
+                        "visualization_msgs (scripts/setup.sh installs them)")
+  else()
+    message(STATUS "foothold_node's end-to-end test: no rosmaster, rosbag, roslaunch or rospy; "
+                   "not added")
+  endif()
+endif()
 
 # The include rules' check (cmake/CheckIncludes.cmake) fails on a planted wrong include.
 add_test(NAME cmake_check_includes
