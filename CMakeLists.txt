@@ -15,9 +15,9 @@ option(FOOTHOLD_BUILD_CLI "Build the foothold command-line tool" ON)
 option(FOOTHOLD_BUILD_PYTHON "Build the Python module (python/) when pybind11 and numpy are found" ON)
 # The views inline npm's three.js; the CLI and the Python module draw maps and need them.
 option(FOOTHOLD_BUILD_VIEWER "Build the HTML and PNG views (view/)" ON)
-# ROS 1 (Debian's packages; scripts/setup.sh installs them): bags into the CLI.
+# ROS 1 (Debian's packages; scripts/setup.sh installs them): bags into the CLI, and foothold_node.
 set(FOOTHOLD_BUILD_ROS AUTO CACHE STRING
-    "Build the ROS 1 parts (src/ros/: bags): AUTO (when found), ON (required) or OFF")
+    "Build the ROS 1 parts (src/ros/: bags; apps/foothold_node/): AUTO (what is found), ON (all required) or OFF")
 set_property(CACHE FOOTHOLD_BUILD_ROS PROPERTY STRINGS AUTO ON OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)

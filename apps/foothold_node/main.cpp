@@ -77,6 +77,7 @@ void Work(ros1::NodeIo& io, FrameProcessor& processor, CloudMailbox<Received>& m
   std::size_t reported_drops = 0;
   std::chrono::steady_clock::time_point reported_at;
   while (std::optional<Received> item = mailbox.Take()) {
+    if (!io.ok()) break;  // shutting down: the cloud still waiting is not worked on
     const ros1::Cloud& c = item->cloud;
     NodeCloud cloud;
     cloud.frame_id = c.frame_id;
