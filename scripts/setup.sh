@@ -45,7 +45,7 @@ case "$mode" in
       # foothold_node (apps/foothold_node/), and its end-to-end test: a master, roslaunch,
       # rosbag play and a rospy listener (rospy needs netifaces, which its package omits)
       libroscpp-dev libtf2-ros-dev libvisualization-msgs-dev python3-rosmaster python3-roslaunch
-      python3-rosbag python3-rospy python3-netifaces python3-visualization-msgs
+      python3-rosbag python3-rospy python3-netifaces python3-visualization-msgs python3-tf2-msgs
     )
     ;;
   *)

@@ -108,7 +108,7 @@ if(TARGET foothold_node)
   set(rc 1)
   if(FOOTHOLD_ROS_PYTHON AND FOOTHOLD_ROSMASTER AND FOOTHOLD_ROSBAG AND FOOTHOLD_ROSLAUNCH)
     execute_process(COMMAND ${FOOTHOLD_ROS_PYTHON} -c
-                            "import pytest, rospy, rosbag, roslaunch, std_msgs.msg, visualization_msgs.msg"
+                            "import pytest, rospy, rosbag, roslaunch, std_msgs.msg, tf2_msgs.msg, visualization_msgs.msg"
                     RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
   endif()
   if(rc EQUAL 0)

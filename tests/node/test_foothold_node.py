@@ -2,7 +2,8 @@
 the real bag played into it with `rosbag play`. What the node publishes must be what `foothold run` gives on the same message:
 the same footholds in the latched ~map, and the markers drawn from that map. Sent faster than
 the node works, clouds are dropped, the node says so, and every map it publishes is right.
-A cloud without a pose is skipped with tf2's reason, and a bad parameter stops the node.
+A cloud without a pose is skipped with tf2's reason, and a bad parameter stops the node. In
+map mode, with poses on /tf, the node's map is `foothold map`'s on the same bag.
 
 Run by ctest with Debian's python3 (rospy, rosbag), and FOOTHOLD_NODE_PATH, FOOTHOLD_CLI_PATH and
 FOOTHOLD_ROS_PACKAGE_PATH (the build tree's ROS package folder) set;
@@ -275,3 +276,79 @@ def test_a_bad_parameter_stops_the_node_naming_it(ros):
                             timeout=60)
     assert result.returncode == 2
     assert '~mode = walk: must be "frames" or "map"' in result.stdout + result.stderr
+
+
+def posed_bag(bag, path, frames, period_s):
+    """The real bag's cloud `frames` times, `period_s` apart, from a sensor that moves 0.4 m
+    along x and turns 5 degrees a frame: world -> base on /tf at each cloud's stamp, and the
+    mount base -> near_field on /tf_static. The clouds' header stamps are rewritten in place
+    (the serialized Header starts with seq, then the stamp's sec and nsec)."""
+    import math
+    import struct
+    import rosbag
+    import rospy
+    from geometry_msgs.msg import TransformStamped
+    from tf2_msgs.msg import TFMessage
+    with rosbag.Bag(str(bag)) as source:
+        _, raw, t0 = next(source.read_messages(topics=[TOPIC], raw=True))
+
+    def transform(parent, child, stamp, x, y, z, yaw):
+        t = TransformStamped()
+        t.header.frame_id = parent
+        t.header.stamp = stamp
+        t.child_frame_id = child
+        t.transform.translation.x, t.transform.translation.y, t.transform.translation.z = x, y, z
+        t.transform.rotation.z, t.transform.rotation.w = math.sin(yaw / 2), math.cos(yaw / 2)
+        return t
+
+    with rosbag.Bag(str(path), "w") as out:
+        out.write("/tf_static", TFMessage([transform("base", "near_field", t0, 0.1, 0.0, 0.05, 0.0)]),
+                  t0)
+        for k in range(frames):
+            stamp = t0 + rospy.Duration.from_sec(k * period_s)
+            out.write("/tf", TFMessage([transform("world", "base", stamp, 0.4 * k, 0.0, 0.0,
+                                                  math.radians(5 * k))]), stamp)
+            data = bytearray(raw[1])
+            data[4:12] = struct.pack("<II", stamp.secs, stamp.nsecs)
+            out.write(TOPIC, (raw[0], bytes(data), raw[2], raw[3], raw[4]),
+                      stamp + rospy.Duration.from_sec(1e-3), raw=True)
+    return path
+
+
+def test_node_maps_posed_clouds_as_foothold_map_does(ros):
+    # Poses from tf as the clouds arrive, one map in the world frame: the same as `foothold map`
+    # on the same bag (its own tf2 buffer), patch for patch. A frame a second, so that none is
+    # dropped.
+    bag = posed_bag(real_bag(), pathlib.Path(ros) / "posed.bag", frames=3, period_s=1.0)
+    log_path = pathlib.Path(ros) / "map.log"
+    with open(log_path, "w") as log:
+        # The bag's cloud is in a local world frame whose origin is some 1.3 km from its points:
+        # a region of 5 km keeps them.
+        node = start_node("foothold_map", log, "_mode:=map", "_world_frame:=world",
+                          "_region_m:=5000.0")
+        try:
+            listener = Listener("/foothold_map")
+            wait_subscribed("foothold_map")
+            subprocess.run(["rosbag", "play", "-q", "-d", "0.5", str(bag)], check=True,
+                           stdout=subprocess.DEVNULL)
+            listener.wait(3, timeout_s=60)
+        finally:
+            assert stop(node) == 0, log_path.read_text()
+    listener.close()
+    published = listener.maps[-1]
+    assert [m["cloud"] for m in listener.maps] == [0, 1, 2], log_path.read_text()
+    assert published["dropped"] == 0
+    assert published["frame_id"] == "world"
+    assert all(m.header.frame_id == "world" for m in listener.markers[-1].markers)
+    cli = os.environ["FOOTHOLD_CLI_PATH"]
+    out = pathlib.Path(ros) / "cli_map.json"
+    subprocess.run([cli, "map", str(bag), "--topic", TOPIC, "--world-frame", "world", "--foot",
+                    FOOT, "--region", "5000", "--quiet", "--out", str(out)], check=True)
+    expected = json.loads(out.read_text())
+    assert expected["frames"] == 3
+    assert len(expected["patches"]) > 20
+    for field in ("patches", "up", "up_source", "frames", "foot", "cell_size", "radius"):
+        assert published[field] == expected[field], field
+    update = {k: v for k, v in published["update"].items() if k not in ("ms", "fusion_ms")}
+    last = {k: v for k, v in expected["updates"][-1].items() if k not in ("ms", "fusion_ms", "cloud")}
+    assert update == last
