@@ -686,6 +686,7 @@ class FootprintCheck:
     supported: int
     centre_supported: bool
     points_high: int
+    points_shadowing: int
 
 class UpSource(enum.Enum):
     given = ...

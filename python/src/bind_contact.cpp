@@ -126,7 +126,10 @@ void BindResults(py::module_& m) {
       .def_readonly("centre_supported", &FootprintCheck::centre_supported,
                     "Whether the sole centre is inside the supported cells' hull.")
       .def_readonly("points_high", &FootprintCheck::points_high,
-                    "Points over the footprint higher than the bump height above the sole.");
+                    "Points over the footprint higher than the bump height above the sole.")
+      .def_readonly("points_shadowing", &FootprintCheck::points_shadowing,
+                    "Points beside the footprint, above the bump height, whose shadow from the "
+                    "sensor falls on it (ground the sensor could not see).");
 
   py::class_<ContactAnalysis>(m, "ContactAnalysis", "The contact analysis of a foot on a patch.")
       .def_readonly("contained", &ContactAnalysis::contained,

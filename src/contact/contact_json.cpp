@@ -161,7 +161,8 @@ nlohmann::json FootprintCheckToJson(const FootprintCheck& check) {
           {"unseen", check.unseen},
           {"supported", check.supported},
           {"centre_supported", check.centre_supported},
-          {"points_high", check.points_high}};
+          {"points_high", check.points_high},
+          {"points_shadowing", check.points_shadowing}};
 }
 
 FootprintCheck FootprintCheckFromJson(const nlohmann::json& json, std::string_view path) {
@@ -175,6 +176,8 @@ FootprintCheck FootprintCheckFromJson(const nlohmann::json& json, std::string_vi
   check.centre_supported = internal::JsonBool(RequireJsonField(json, "centre_supported", path),
                                               JsonField(path, "centre_supported"));
   check.points_high = count("points_high");
+  // Absent in maps written before it was counted: none.
+  if (json.contains("points_shadowing")) check.points_shadowing = count("points_shadowing");
   return check;
 }
 

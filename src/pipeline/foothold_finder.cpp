@@ -77,21 +77,58 @@ struct FootprintGrid {
   }
 };
 
+// Whether the shadow that a point q_S (sole frame, q_S.z() > 0 above the sole plane) casts from
+// the sensor at e_S falls on a footprint cell within q's height behind it: the ray e -> q goes on
+// down to the sole plane, and an obstacle whose visible top is h above the ground hides at most
+// about h of ground behind it (a flank no flatter than 45 degrees), so the shadow is sampled at
+// half and all of min(its length, h) from q.
+bool ShadowsFootprint(const FootprintGrid& grid, const Eigen::Vector3f& q_S,
+                      const Eigen::Vector3f& e_S, float sx, float sy, float lox, float loy) {
+  const Eigen::Vector3f v = q_S - e_S;
+  if (!(v.z() < 0.0f)) return false;  // the ray rises: its shadow is not on the sole plane
+  const float to_plane = -q_S.z() / v.z();
+  const float length = to_plane * v.head<2>().norm();
+  const float s_max = length > q_S.z() ? to_plane * q_S.z() / length : to_plane;
+  for (const float f : {0.5f, 1.0f}) {
+    const Eigen::Vector2f p = q_S.head<2>() + f * s_max * v.head<2>();
+    const float fi = (p.x() - lox) * sx, fj = (p.y() - loy) * sy;
+    if (fi >= 0.0f && fi < static_cast<float>(grid.nx) && fj >= 0.0f &&
+        fj < static_cast<float>(grid.ny) &&
+        grid.inside[grid.Cell(static_cast<int>(fi), static_cast<int>(fj))] != 0) {
+      return true;
+    }
+  }
+  return false;
+}
+
 // The footprint at X_WS against the points cloud[i], i in `near` (FootprintCheck): a point within
-// reach_m of the sole marks its cell seen, within support_m supported.
+// reach_m of the sole marks its cell seen, within support_m supported; one more than bump_m above
+// the sole is a bump over the footprint, and beside it a possible shadow on it from the sensor at
+// viewpoint_W.
 FootprintCheck CheckFootprint(const Foot& foot, const FootprintGrid& grid, const Pose& X_WS,
                               const PointCloud& cloud, const std::vector<std::size_t>& near,
-                              double reach_m, double support_m, double bump_m) {
+                              const Eigen::Vector3d& viewpoint_W, double reach_m, double support_m,
+                              double bump_m) {
   FootprintCheck check;
   // 0: outside the footprint, 1: unseen, 2: seen, 3: supported.
   std::vector<std::uint8_t> state(grid.inside);
-  // In float, the points' own precision, one row of R_SW at a time: most points of the reach
-  // ball fall outside the footprint's box on x or y and need no third row.
+  // In float, the points' own precision, one row of R_SW at a time: the third row only for the
+  // points over the footprint and those beside it that may shadow it.
   const Eigen::Matrix3f R_SW = X_WS.R().transpose().cast<float>();
   const Eigen::Vector3f t_W = X_WS.t().cast<float>();
   const float sx = static_cast<float>(grid.nx / grid.size.x());
   const float sy = static_cast<float>(grid.ny / grid.size.y());
   const float lox = static_cast<float>(grid.lo.x()), loy = static_cast<float>(grid.lo.y());
+  const Eigen::Vector3f e_S = R_SW * (viewpoint_W.cast<float>() - t_W);
+  const float bump = static_cast<float>(bump_m), reach = static_cast<float>(reach_m);
+  // A point beside the footprint, at (fi, fj) in grid units: a shadow on it when it stands above
+  // the bump height.
+  const auto beside = [&](const Eigen::Vector3f& d, float fi, float fj) {
+    const float z = R_SW.row(2).dot(d);
+    return z > bump && z <= reach &&
+           ShadowsFootprint(grid, Eigen::Vector3f(fi / sx + lox, fj / sy + loy, z), e_S, sx, sy,
+                            lox, loy);
+  };
   // At most about 1500 of the ball's points, every s-th: a 2.5 cm cell of a depth image holds
   // dozens, so the check keeps its cells' verdicts at a fraction of the cost; a bump's points
   // are counted s times.
@@ -99,11 +136,17 @@ FootprintCheck CheckFootprint(const Foot& foot, const FootprintGrid& grid, const
   for (std::size_t n = 0; n < near.size(); n += stride) {
     const Eigen::Vector3f d = cloud.points[near[n]] - t_W;
     const float fi = (R_SW.row(0).dot(d) - lox) * sx;
-    if (!(fi >= 0.0f && fi < static_cast<float>(grid.nx))) continue;
     const float fj = (R_SW.row(1).dot(d) - loy) * sy;
-    if (!(fj >= 0.0f && fj < static_cast<float>(grid.ny))) continue;
+    if (!(fi >= 0.0f && fi < static_cast<float>(grid.nx) && fj >= 0.0f &&
+          fj < static_cast<float>(grid.ny))) {
+      if (beside(d, fi, fj)) check.points_shadowing += stride;
+      continue;
+    }
     std::uint8_t& s = state[grid.Cell(static_cast<int>(fi), static_cast<int>(fj))];
-    if (s == 0) continue;
+    if (s == 0) {
+      if (beside(d, fi, fj)) check.points_shadowing += stride;
+      continue;
+    }
     double above = R_SW.row(2).dot(d);
     if (!grid.flat_sole) {
       above -= foot.SoleHeight(Eigen::Vector2d(fi / sx + lox, fj / sy + loy));
@@ -256,10 +299,10 @@ void FootholdFinder::Analyze(SeedResult* seed,
       StripeSpacing(seed->noise_sigma_m, contact.X_WS.t() - viewpoint_W_, contact.X_WS.R().col(2));
   std::size_t g = 0;
   while (g + 1 < grids_->grids.size() && grids_->grids[g].cell_m < stripe_m) ++g;
-  seed->footprint =
-      CheckFootprint(foot_, grids_->grids[g], contact.X_WS, cloud_, near, options_.residual_reach_m,
-                     std::max(0.01, options_.support_sigmas * seed->noise_sigma_m),
-                     std::max(0.01, options_.bump_sigmas * seed->noise_sigma_m));
+  seed->footprint = CheckFootprint(foot_, grids_->grids[g], contact.X_WS, cloud_, near,
+                                   viewpoint_W_, options_.residual_reach_m,
+                                   std::max(0.01, options_.support_sigmas * seed->noise_sigma_m),
+                                   std::max(0.01, options_.bump_sigmas * seed->noise_sigma_m));
   const FootprintCheck& f = seed->footprint;
   // Something under the sole (a risky positive residual), ground the sensor did not see or that
   // does not hold the sole, or a patch that fits its points worse than their noise explains (a
@@ -268,7 +311,8 @@ void FootholdFinder::Analyze(SeedResult* seed,
       fit.rms_distance_m <=
       std::max(options_.fit.max_residual_m, options_.stable_residual_sigmas * seed->noise_sigma_m);
   contact.stable = contact.stable && fits_to_noise && !contact.residual->risky &&
-                   f.points_high < options_.max_bump_points && f.unseen == 0 &&
+                   f.points_high < options_.max_bump_points &&
+                   f.points_shadowing < options_.max_bump_points && f.unseen == 0 &&
                    f.centre_supported &&
                    static_cast<double>(f.supported) >= options_.min_support_share * f.cells;
   seed->score = ScoreFoothold(contact.residual->rms_m, contact.stable, contact.support.margin_m,

@@ -104,8 +104,14 @@ TEST(FootprintCheckJson, RoundTripsAndNamesBadFields) {
   check.supported = 30;
   check.centre_supported = true;
   check.points_high = 4;
+  check.points_shadowing = 7;
   const nlohmann::json j = FootprintCheckToJson(check);
+  EXPECT_EQ(j["points_shadowing"], 7);
   EXPECT_EQ(FootprintCheckToJson(FootprintCheckFromJson(nlohmann::json::parse(j.dump()))), j);
+  // A map written before points_shadowing was counted reads with none.
+  nlohmann::json old = j;
+  old.erase("points_shadowing");
+  EXPECT_EQ(FootprintCheckFromJson(old).points_shadowing, 0u);
   nlohmann::json bad = j;
   bad["unseen"] = 0.5;
   try {

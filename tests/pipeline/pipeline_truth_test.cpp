@@ -1,10 +1,10 @@
 // The pipeline with its defaults (no up given: EstimateUp; ground seeds; the sensor-aware
 // validation and footprint checks) on several noise seeds of the built-in scene, judged against
 // the scene's truth (scene/truth_evaluation.h): the stable footholds are truly safe and cover the
-// seen up-facing ground. Measured at 300 seeds on noise seeds 1-6 (docs/pipeline.md): precision
-// 1.000, 1.000, 1.000, 1.000, 0.989, 0.988 (508 of 510 stable footholds truly safe, each unsafe
-// one a sole corner over the hidden far flank of a rock), coverage 0.809, 0.819, 0.769, 0.760,
-// 0.803, 0.760.
+// seen up-facing ground. Measured at 300 seeds on noise seeds 1-7, 9 and 11 (docs/pipeline.md):
+// precision 1.000 on all but seed 7 (0.988; 762 of 763 stable footholds truly safe), coverage
+// 0.809, 0.819, 0.769, 0.760, 0.803, 0.760, 0.781, 0.789, 0.813. Seeds 5 and 6 each had a sole
+// corner over the hidden far flank of a rock before the footprint's shadow rule.
 #include <memory>
 
 #include <gtest/gtest.h>
@@ -20,7 +20,7 @@ namespace {
 TEST(PipelineTruth, StableFootholdsAreSafeAndCoverTheSeenGround) {
   const std::unique_ptr<Foot> foot = ParseFoot("rect:0.20x0.10");
   std::size_t stable = 0, safe = 0;
-  for (const std::uint64_t seed : {1u, 2u, 4u}) {
+  for (const std::uint64_t seed : {1u, 2u, 4u, 5u, 6u}) {
     SCOPED_TRACE(seed);
     const SimulatedScan& scan = test::SceneScan(640, 480, seed);
     PipelineOptions options;
@@ -38,6 +38,7 @@ TEST(PipelineTruth, StableFootholdsAreSafeAndCoverTheSeenGround) {
               << " stable, " << e.stable_safe << " truly safe, coverage " << e.coverage << "\n";
     EXPECT_GE(e.coverage, 0.75);
     EXPECT_GE(e.stable, 60u);
+    EXPECT_GE(e.precision, 0.99);
     stable += e.stable;
     safe += e.stable_safe;
   }

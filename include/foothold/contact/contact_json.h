@@ -17,7 +17,8 @@
 //
 // and of a footprint check (footprint_check.h, the "footprint" of a map entry):
 //
-// {"cells": n, "unseen": n, "supported": n, "centre_supported": bool, "points_high": n}
+// {"cells": n, "unseen": n, "supported": n, "centre_supported": bool, "points_high": n,
+//  "points_shadowing": n (0 when absent)}
 //
 // The readers give back what the writers wrote: writing what they read gives the same JSON. They
 // throw std::invalid_argument naming the field by its JSON path (`path` the path of the object

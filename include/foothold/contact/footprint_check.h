@@ -16,6 +16,11 @@ struct FootprintCheck {
   /// the sole (and within reach): a rock or an edge under part of the sole, which the positive
   /// residual's RMS over the whole footprint can dilute.
   std::size_t points_high = 0;
+  /// Points beside the footprint, more than the bump height above the sole (and within reach),
+  /// whose shadow from the sensor falls on the footprint within their own height behind them:
+  /// footprint ground hidden behind something that may reach under the sole (the far flank of a
+  /// rock next to it), which the sensor could not see.
+  std::size_t points_shadowing = 0;
 };
 
 }  // namespace foothold

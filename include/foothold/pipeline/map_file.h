@@ -18,7 +18,8 @@
 //                                      positive_residual, ...),
 //   "slope": rad,                      the sole normal's angle to up,
 //   "noise_sigma": m,                  the sensor's noise sigma at the seed,
-//   "footprint": {"cells", "unseen", "supported", "centre_supported", "points_high"}
+//   "footprint": {"cells", "unseen", "supported", "centre_supported", "points_high",
+//                                      "points_shadowing"}
 //                                      the footprint check (contact_json.h),
 //   "score": s, "score_terms": {"positive_residual", "stability", "slope", "fit"}   (score.h),
 //   "foothold": {"p": [x, y, z], "heading": [x, y, z]}   the sole centre and x axis (W).
