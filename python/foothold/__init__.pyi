@@ -751,6 +751,26 @@ def write_png_view(path: _Path, cloud: PointCloud, map: Optional[_Json] = None,
                    width: int = 960, height: int = 720) -> None: ...
 def write_html_view(path: _Path, cloud: PointCloud, map: Optional[_Json] = None) -> None: ...
 
+class MapMarkerShape(enum.Enum):
+    triangle_list = ...
+    sphere_list = ...
+
+class MapMarker:
+    ns: str
+    shape: MapMarkerShape
+    points_W: _F64
+    diameter_m: float
+    rgba: list[float]
+
+class MapMarkerOptions:
+    def __init__(self) -> None: ...
+    lift_m: float
+    point_diameter_m: float
+    patch_resolution: int
+
+def map_markers(map: Optional[_Json] = None,
+                options: MapMarkerOptions = ...) -> list[MapMarker]: ...
+
 # ---- footstep plans ----
 class StepCost:
     def __init__(self) -> None: ...
