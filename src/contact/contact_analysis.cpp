@@ -141,7 +141,20 @@ ContactAnalysis AnalyzeContact(const Patch& patch, const Foot& foot, const Conta
   Contact c;
   c.yaw_rad = yaw;
   c.offset_L = query.offset_L;
-  c.set = foot.Localize(patch, yaw, query.offset_L, query.contact_tolerance_m);
+  // The yaw intervals hold the footprint inside the boundary, and the boundary of a sphere or a
+  // cylinder lies where the surface exists (Patch checks it), so Localize's domain check fails
+  // only through rounding, at sizes or proportions far outside the physical range (found by
+  // fuzz/contact_fuzzer.cpp: a 1799 x 5.4e94 m sole on a half-cylinder 1.5e195 m long, whose
+  // corners' polar angles round to pi/2, so that it seemed to fit at one yaw).
+  try {
+    c.set = foot.Localize(patch, yaw, query.offset_L, query.contact_tolerance_m);
+  } catch (const std::invalid_argument& e) {
+    out.rejection = ContactRejection::kNotRepresentable;
+    out.reason = "the contact of foot " + foot.Description() + " at offset " +
+                 Text(query.offset_L) + " is not representable in double precision (" + e.what() +
+                 "): sizes, curvatures or offsets far outside the physical range";
+    return out;
+  }
   const std::vector<Eigen::Vector3d> points_L = c.set.AllPoints();
   c.points_W.reserve(points_L.size());
   std::vector<Eigen::Vector2d> points_S;

@@ -259,6 +259,24 @@ TEST(ContactAnalysis, ContactsBeyondDoublePrecisionAreAStatus) {
   EXPECT_NE(b.reason.find("not representable"), std::string::npos) << b.reason;
 }
 
+// Found by fuzz/contact_fuzzer.cpp: a sole 1799 m long and 5.4e94 m wide on a half-cylinder
+// 1.5e195 m long. Its corners' polar angles round to pi/2, so the yaw intervals let it fit at
+// one yaw, and Localize then threw: a corner 3.5e82 m from the axis, where no cylinder is.
+TEST(ContactAnalysis, AFootprintRoundedOutOfTheCylinderIsAStatus) {
+  const Patch cylinder(SurfaceType::kCylinder, {0.0, 1.0},
+                       Boundary::Rectangle(1.4917570145498251e195, 0.25708000000000003),
+                       Pose(Eigen::Vector3d(1.0000000000000001e-09, 1799, 1.0000000000000001e-09),
+                            Eigen::Vector3d::Constant(1.0000000000000001e-09)));
+  ContactQuery q;
+  q.heading_W = Eigen::Vector3d(1, 6.4749977150395305e+170, -32384);
+  q.contact_tolerance_m = 0.061;
+  const ContactAnalysis a =
+      AnalyzeContact(cylinder, RectangularFoot(1799, 5.443372310605431e+94), q);
+  EXPECT_FALSE(a.contact.has_value());
+  EXPECT_EQ(a.rejection, ContactRejection::kNotRepresentable);
+  EXPECT_NE(a.reason.find("must lie where the cylinder exists"), std::string::npos) << a.reason;
+}
+
 TEST(ContactAnalysis, RejectionsHaveNames) {
   EXPECT_EQ(ToString(ContactRejection::kNone), "none");
   EXPECT_EQ(ToString(ContactRejection::kNotContained), "not_contained");

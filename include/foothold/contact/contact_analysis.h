@@ -68,7 +68,7 @@ enum class ContactRejection {
   kNone,              ///< There is a contact.
   kNotContained,      ///< The footprint fits inside the boundary at no yaw, at the query's offset.
   kYawOutside,        ///< The requested yaw is outside the valid yaw intervals.
-  kNotRepresentable,  ///< The lift, a contact point or the pose is not finite in double precision.
+  kNotRepresentable,  ///< Not representable in double precision (see AnalyzeContact).
 };
 
 /// "none", "not_contained", "yaw_outside" or "not_representable".
@@ -104,9 +104,10 @@ double HeadingYaw(const Patch& patch, const Eigen::Vector3d& heading_W);
 double NearestValidYaw(const std::vector<YawInterval>& intervals, double yaw_rad);
 
 /// Runs the analysis. When the lift, a contact point or the foot's pose is not finite in double
-/// precision (sizes, curvatures or offsets far outside the physical range, e.g. a 1e-300 m ball
-/// or a 1e7 m paraboloid), there is no contact (ContactRejection::kNotRepresentable): the output
-/// never holds a NaN or an infinity.
+/// precision, or rounding put the footprint where the sphere or cylinder does not exist (sizes,
+/// curvatures or offsets far outside the physical range, e.g. a 1e-300 m ball, a 1e7 m
+/// paraboloid or a sole 1e92 times wider than long), there is no contact
+/// (ContactRejection::kNotRepresentable): the output never holds a NaN or an infinity.
 /// @throws std::invalid_argument naming the field for a non-finite yaw, offset or heading, a
 ///     zero heading, or a tolerance or threshold out of range.
 ContactAnalysis AnalyzeContact(const Patch& patch, const Foot& foot, const ContactQuery& query);
