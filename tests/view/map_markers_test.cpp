@@ -4,7 +4,6 @@
 #include "foothold/view/map_markers.h"
 
 #include <cmath>
-#include <regex>
 #include <stdexcept>
 #include <string>
 
@@ -148,11 +147,11 @@ TEST(MapMarkers, ColoursAreTheHtmlViewersOwn) {
                                                        {"right_soles", "RIGHT_RGB"},
                                                        {"contact_points", "POINT_RGB"}};
   for (const auto& [ns, constant] : names) {
-    std::smatch match;
-    ASSERT_TRUE(
-        std::regex_search(script, match, std::regex(std::string(constant) + " = 0x([0-9a-f]{6})")))
-        << constant;
-    const unsigned long rgb = std::stoul(match[1].str(), nullptr, 16);
+    // Plain string search: std::regex under the sanitizers trips GCC 12's -Wmaybe-uninitialized.
+    const std::string key = std::string(constant) + " = 0x";
+    const std::size_t at = script.find(key);
+    ASSERT_NE(at, std::string::npos) << constant;
+    const unsigned long rgb = std::stoul(script.substr(at + key.size(), 6), nullptr, 16);
     const MapMarker& m = Find(markers, ns);
     EXPECT_EQ(std::lround(255 * m.rgba[0]), static_cast<long>((rgb >> 16) & 0xff)) << ns;
     EXPECT_EQ(std::lround(255 * m.rgba[1]), static_cast<long>((rgb >> 8) & 0xff)) << ns;
