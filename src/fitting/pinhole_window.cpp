@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include <Eigen/Dense>
@@ -197,8 +198,10 @@ std::optional<PinholeWindow> PinholeWindow::Build(const PointCloud& cloud, std::
   w.h0_ = best->h0;
   w.eps_ = 0.0;
   w.z_min_ = std::numeric_limits<double>::infinity();
-  const Eigen::Vector3f nan = Eigen::Vector3f::Constant(std::numeric_limits<float>::quiet_NaN());
-  w.grid_.resize(points.size());
+  constexpr float nan = std::numeric_limits<float>::quiet_NaN();
+  w.x_.assign(points.size(), nan);
+  w.y_.assign(points.size(), nan);
+  w.z_.assign(points.size(), nan);
   const Eigen::Matrix3d R = best->Q.transpose();
   const double tolerance = best->tolerance;
   std::size_t valid_count = 0;
@@ -210,21 +213,19 @@ std::optional<PinholeWindow> PinholeWindow::Build(const PointCloud& cloud, std::
     for (int col = 0; col < width; ++col) {
       const std::size_t i = base + static_cast<std::size_t>(col);
       const Eigen::Vector3f& p = points[i];
-      if (!IsValidPoint(p)) {
-        w.grid_[i] = nan;
-        continue;
-      }
+      if (!IsValidPoint(p)) continue;
       ++valid_count;
       const Eigen::Vector3d q = R * (p.cast<double>() - w.origin_);
       const Eigen::Vector2d predicted = start + static_cast<double>(col) * step;
       const double scaled = std::max(std::abs(q.x() - q.z() * predicted.x()),
                                      std::abs(q.y() - q.z() * predicted.y()));
       if (q.z() > 0.0 && scaled <= tolerance * q.z()) {
-        w.grid_[i] = p;
+        w.x_[i] = p.x();
+        w.y_[i] = p.y();
+        w.z_[i] = p.z();
         if (scaled > w.eps_ * q.z()) w.eps_ = std::max(w.eps_, scaled / q.z());
         w.z_min_ = std::min(w.z_min_, q.z());
       } else {
-        w.grid_[i] = nan;
         w.exceptions_.push_back(i);
         w.exception_points_.push_back(p);
       }
@@ -239,6 +240,48 @@ std::optional<PinholeWindow> PinholeWindow::Build(const PointCloud& cloud, std::
     return std::nullopt;
   }
   return w;
+}
+
+PinholeWindow::FloatBand PinholeWindow::MakeFloatBand(const Eigen::Vector3d& center, double r,
+                                                      double r2) const {
+  // A pixel's float distance D = |d_f|, d_f = fl(p - fl(c)) per coordinate (p is a float, exact),
+  // is within a of the exact |p - c|: per coordinate fl(c) is within u |c| of c and the
+  // subtraction within u |p - fl(c)|, u = 2^-24, so a <= u (1 + u) (|c| + |p - c| + a), and with
+  // |p - c| <= D + a, a <= a1 (|c| + D) for a1 = 1.0001 u (u < 1e-7). Its float d2 = fl(dx^2 +
+  // dy^2 + dz^2) is D^2 within (1 +- 3.01 u) (three roundings of non-negative terms; a fused
+  // multiply-add only drops one). The double predicate fl(|p - c|^2) <= fl(r^2) holds for every
+  // |p - c| <= r (1 - 2^-50) and fails for every |p - c| >= r (1 + 2^-50) (both sides within a
+  // few 2^-53 of exact). Hence:
+  //   surely within: D + a1 (|c| + D) <= r (1 - 2^-50), so that d2 <= inside with
+  //     inside = ((r (1 - 2^-50) - a1 |c|) / (1 + a1))^2 (1 - 3.01 u),
+  //   surely not: D - a1 (|c| + D) >= r (1 + 2^-50), so that d2 > outside with
+  //     outside = ((r (1 + 2^-50) + a1 |c|) / (1 - a1))^2 (1 + 3.01 u),
+  // each rounded to float away from the undecided band, and |c| bounded above by |c|_1 (the
+  // centre's norm is not known exactly either). Far from the origin (|c| large against r) the band
+  // widens and more pixels go to the double predicate: slower, never different.
+  constexpr double u = 0x1p-24;
+  constexpr double a1 = 1.0001 * u;
+  // Bounds below 1e-20 are left out: there a subnormal square's absolute rounding is not small
+  // against the 2^-50 margins.
+  constexpr double kSmallest = 1e-20;
+  const double c_norm = center.cwiseAbs().sum();
+  const double r_abs = std::abs(r);
+  const double near = (r_abs * (1.0 - 0x1p-50) - a1 * c_norm) / (1.0 + a1);
+  const double inside = near * near * (1.0 - 3.01 * u) * (1.0 - 0x1p-50);
+  const double far = (r_abs * (1.0 + 0x1p-50) + a1 * c_norm) / (1.0 - a1);
+  const double outside = far * far * (1.0 + 3.01 * u) * (1.0 + 0x1p-50);
+  // Rounded to float outward (the double products above round by far less than the 2^-50
+  // margins). A NaN or infinite radius, or bounds out of float's normal range, leave the pixels
+  // they would decide to the double predicate (a NaN pixel is never within).
+  FloatBand band;
+  const bool finite = std::isfinite(r2) && std::isfinite(outside);
+  band.inside = finite && near > 0.0 && inside >= kSmallest
+                    ? std::nextafter(static_cast<float>(inside), -INFINITY)
+                    : -1.0f;
+  band.outside = finite && outside >= kSmallest && outside < 1e38
+                     ? std::nextafter(static_cast<float>(outside), INFINITY)
+                     : std::numeric_limits<float>::infinity();
+  return band;
 }
 
 void PinholeWindow::Radius(const Eigen::Vector3d& center, double radius_m,
@@ -282,21 +325,41 @@ void PinholeWindow::Radius(const Eigen::Vector3d& center, double radius_m,
     const int c1 = last_index(col_hi, width_);
     const int r0 = first_index(row_lo, height_);
     const int r1 = last_index(row_hi, height_);
-    // Each run of up to kChunk pixels is tested without a branch into a local buffer (the
-    // count advances by the predicate), then appended: a push_back per hit reloads the
+    // Each run of up to kChunk pixels is classified in float, four at a time (the loop below
+    // vectorizes over the coordinate arrays), by the bounds of FloatBand; then the hits are
+    // appended without a branch (the count advances by the class), and only the few pixels whose
+    // float distance cannot decide go to the double predicate. A push_back per hit reloads the
     // vector's end on every pixel and mispredicts at the ball's edges.
     constexpr int kChunk = 256;
     std::array<std::size_t, kChunk> hits;
+    std::array<std::int32_t, kChunk> verdict;
+    const FloatBand band = MakeFloatBand(center, r, r2);
     const Eigen::Vector3d c = center;
+    const float cx = static_cast<float>(c.x()), cy = static_cast<float>(c.y());
+    const float cz = static_cast<float>(c.z());
     for (int row = r0; row <= r1; ++row) {
       const std::size_t base = static_cast<std::size_t>(row) * static_cast<std::size_t>(width_);
       for (int start = c0; start <= c1; start += kChunk) {
         const int end = std::min(c1 + 1, start + kChunk);
+        const std::size_t from = base + static_cast<std::size_t>(start);
+        const int length = end - start;
+        const float* xs = x_.data() + from;
+        const float* ys = y_.data() + from;
+        const float* zs = z_.data() + from;
+        for (int k = 0; k < length; ++k) {
+          const float dx = xs[k] - cx, dy = ys[k] - cy, dz = zs[k] - cz;
+          const float d2 = dx * dx + dy * dy + dz * dz;
+          // 2: surely within, 1: undecided, 0: surely not (and NaN: an invalid pixel).
+          verdict[k] = static_cast<std::int32_t>(d2 <= band.inside) +
+                       static_cast<std::int32_t>(d2 <= band.outside);
+        }
         std::size_t count = 0;
-        for (int col = start; col < end; ++col) {
-          const std::size_t i = base + static_cast<std::size_t>(col);
+        for (int k = 0; k < length; ++k) {
+          const std::size_t i = from + static_cast<std::size_t>(k);
+          std::int32_t v = verdict[k];
+          if (v == 1) v = WithinRadius(Eigen::Vector3f(x_[i], y_[i], z_[i]), c, r2) ? 2 : 0;
           hits[count] = i;
-          count += WithinRadius(grid_[i], c, r2) ? 1 : 0;
+          count += static_cast<std::size_t>(v >> 1);
         }
         out->insert(out->end(), hits.begin(), hits.begin() + static_cast<std::ptrdiff_t>(count));
       }

@@ -58,9 +58,19 @@ class PinholeWindow {
  private:
   PinholeWindow() = default;
 
+  // The float squared distances that decide the predicate (Radius): d2 <= inside is within,
+  // d2 > outside is not, and between them the double predicate decides.
+  struct FloatBand {
+    float inside = -1.0f;
+    float outside = 0.0f;
+  };
+  FloatBand MakeFloatBand(const Eigen::Vector3d& center, double r, double r2) const;
+
   int width_ = 0;
   int height_ = 0;
-  std::vector<Eigen::Vector3f> grid_;    // the cloud; invalid and exception points are NaN
+  // The cloud's coordinates, one array each (the scan reads four pixels at a time); invalid and
+  // exception points are NaN.
+  std::vector<float> x_, y_, z_;
   std::vector<std::size_t> exceptions_;  // valid points off the model, increasing
   std::vector<Eigen::Vector3f> exception_points_;
   std::size_t valid_count_ = 0;

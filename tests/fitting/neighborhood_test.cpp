@@ -140,6 +140,40 @@ TEST(NeighborhoodIndex, ImageWindowMatchesBruteForceNearAndBehindTheCamera) {
   }
 }
 
+// The window decides most pixels in float and only the undecided band in double
+// (PinholeWindow::MakeFloatBand): spheres through a cloud point, a hair larger and smaller, must
+// still split the pixels exactly as the double predicate does, near the origin and far from it
+// (where float's spacing approaches the radius), and for radii down to float's subnormal range.
+TEST(NeighborhoodIndex, ImageWindowDecidesTheSphereEdgeAsTheDoublePredicate) {
+  std::mt19937_64 rng(21);
+  const PointCloud camera = SimulatedCloud(6);
+  for (const double offset : {0.0, 1e3, 2e4}) {
+    PointCloud cloud = test::TransformCloud(camera, Eigen::Matrix3d::Identity(),
+                                            Eigen::Vector3d(offset, -0.5 * offset, 0.0));
+    cloud.has_viewpoint = offset > 0.0;
+    cloud.sensor_origin = Eigen::Vector3d(offset, -0.5 * offset, 0.0);
+    const NeighborhoodIndex window(cloud);
+    ASSERT_EQ(window.method(), NeighborhoodSearch::kImageWindow) << offset;
+    std::uniform_int_distribution<std::size_t> pick(0, cloud.points.size() - 1);
+    std::size_t found = 0;
+    for (int q = 0; q < 60; ++q) {
+      const Eigen::Vector3f& a = cloud.points[pick(rng)];
+      const Eigen::Vector3f& b = cloud.points[pick(rng)];
+      if (!a.allFinite() || !b.allFinite()) continue;
+      const Eigen::Vector3d c = a.cast<double>() + Eigen::Vector3d(1e-3, -2e-3, 5e-4) * (q % 3);
+      const double through_b = (b.cast<double>() - c).norm();
+      for (const double r :
+           {through_b, std::nextafter(through_b, 0.0), std::nextafter(through_b, 1.0), 0.11,
+            0.11 * (1.0 + 1e-7), 1e-9, 1e-30}) {
+        const std::vector<std::size_t> got = window.Radius(c, r);
+        ASSERT_EQ(got, BruteForce(cloud, c, r)) << "offset " << offset << " r " << r;
+        found += got.size();
+      }
+    }
+    EXPECT_GT(found, 1000u) << offset;
+  }
+}
+
 TEST(NeighborhoodIndex, ImageWindowFindsTheCameraInAMovedCloud) {
   const PointCloud camera = SimulatedCloud(4);
   const Eigen::Matrix3d R =
