@@ -1,5 +1,6 @@
 find_package(benchmark REQUIRED)
-# Ceres and PCL's moving least squares, for fit_benchmark's comparisons only (optional). PCL's
+# Ceres and PCL's moving least squares, for fit_benchmark's and pipeline_benchmark's comparisons
+# only (optional). PCL's
 # VTK needs MPI::MPI_C (see tests/CMakeLists.txt for the stand-in target).
 find_package(Ceres QUIET)
 enable_language(C)
@@ -18,7 +19,7 @@ foreach(source ${BENCH_SOURCES})
     target_link_libraries(${name} PRIVATE Ceres::ceres)
     target_compile_definitions(${name} PRIVATE FOOTHOLD_HAVE_CERES=1)
   endif()
-  if(name STREQUAL "fit_benchmark" AND PCL_FOUND)
+  if(name MATCHES "^(fit|pipeline)_benchmark$" AND PCL_FOUND)
     target_include_directories(${name} SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
     target_link_libraries(${name} PRIVATE ${PCL_LIBRARIES})
     target_compile_definitions(${name} PRIVATE FOOTHOLD_HAVE_PCL=1)
