@@ -119,7 +119,8 @@ struct SurfaceFit {
   /// RMS of the first-order point-to-surface distances (m) of the returned surface.
   double rms_distance_m = 0.0;
   /// Residual standard errors sqrt(sum d^2 / (n - p)) (m) of the candidates kAuto compared
-  /// (NaN for a candidate that was not fitted).
+  /// (NaN for a candidate that was not fitted: under kAuto, the sphere and cylinder when the
+  /// paraboloid is a plane).
   double paraboloid_error_m = 0.0;
   double sphere_error_m = 0.0;
   double cylinder_error_m = 0.0;
