@@ -333,6 +333,12 @@ void PinholeWindow::Radius(const Eigen::Vector3d& center, double radius_m,
     constexpr int kChunk = 256;
     std::array<std::size_t, kChunk> hits;
     std::array<std::int32_t, kChunk> verdict;
+    // The window's pixels bound its hits: one allocation instead of a vector grown (and copied)
+    // a dozen times for a few thousand neighbors.
+    if (r0 <= r1 && c0 <= c1) {
+      out->reserve(out->size() +
+                   static_cast<std::size_t>(r1 - r0 + 1) * static_cast<std::size_t>(c1 - c0 + 1));
+    }
     const FloatBand band = MakeFloatBand(center, r, r2);
     const Eigen::Vector3d c = center;
     const float cx = static_cast<float>(c.x()), cy = static_cast<float>(c.y());
