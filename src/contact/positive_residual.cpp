@@ -2,9 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <string>
-#include <type_traits>
 
 #include "foothold/common/error.h"
 #include "foothold/contact/rectangular_foot.h"
@@ -32,50 +30,26 @@ PositiveResidual Compute(const FootType& foot, const Pose& X_WS, std::size_t n, 
   out.threshold_m = threshold_m;
   double sum_sq = 0.0;
   double highest = -std::numeric_limits<double>::infinity();
-  // p_S = R^T (p_W - t).
+  // p_S = R^T (p_W - t) a row at a time: most points of a search ball lie outside the
+  // footprint's box on x or y, and need neither the other rows nor the footprint test.
   const Eigen::Matrix3d R_SW = X_WS.R().transpose();
   const Eigen::Vector2d box = FootprintBox(foot);
-  if constexpr (std::is_same_v<FootType, RectangularFoot>) {
-    // The flat rectangle's footprint is its box and its sole height 0, so each point's verdict
-    // is a mask and its terms are added or not without a branch: a search ball's points fall in
-    // and out of the box at random, and each mispredicted branch cost more than the two rows of
-    // R_SW that the row-at-a-time order below skips. A non-finite point fails the box test (its
-    // x is infinite or NaN: 0 * inf is NaN). The same sums as that order, in the same order.
-    std::size_t in_footprint = 0, above = 0;
-    for (std::size_t k = 0; k < n; ++k) {
-      const Eigen::Vector3d d = point(k).template cast<double>() - X_WS.t();
-      const double x = R_SW.row(0).dot(d);
-      const double y = R_SW.row(1).dot(d);
-      const double z = R_SW.row(2).dot(d);
-      const bool in = (std::abs(x) <= box.x()) & (std::abs(y) <= box.y());
-      const bool up = in & (z > 0.0);
-      in_footprint += in;
-      above += up;
-      highest = std::max(highest, in ? z : -std::numeric_limits<double>::infinity());
-      sum_sq += up ? z * z : 0.0;
-    }
-    out.points_in_footprint = in_footprint;
-    out.points_above = above;
-  } else {
-    // A row at a time: most points of a search ball lie outside the footprint's box on x or y,
-    // and a curved sole's footprint test and height cost more than a branch.
-    for (std::size_t k = 0; k < n; ++k) {
-      const Eigen::Vector3f& p = point(k);
-      if (!p.allFinite()) continue;
-      const Eigen::Vector3d d = p.cast<double>() - X_WS.t();
-      const double x = R_SW.row(0).dot(d);
-      if (std::abs(x) > box.x()) continue;
-      const double y = R_SW.row(1).dot(d);
-      if (std::abs(y) > box.y()) continue;
-      const Eigen::Vector2d xy(x, y);
-      if (!foot.InFootprint(xy)) continue;
-      const double height = R_SW.row(2).dot(d) - foot.SoleHeight(xy);
-      ++out.points_in_footprint;
-      highest = std::max(highest, height);
-      if (height > 0.0) {
-        ++out.points_above;
-        sum_sq += height * height;
-      }
+  for (std::size_t k = 0; k < n; ++k) {
+    const Eigen::Vector3f& p = point(k);
+    if (!p.allFinite()) continue;
+    const Eigen::Vector3d d = p.cast<double>() - X_WS.t();
+    const double x = R_SW.row(0).dot(d);
+    if (std::abs(x) > box.x()) continue;
+    const double y = R_SW.row(1).dot(d);
+    if (std::abs(y) > box.y()) continue;
+    const Eigen::Vector2d xy(x, y);
+    if (!foot.InFootprint(xy)) continue;
+    const double height = R_SW.row(2).dot(d) - foot.SoleHeight(xy);
+    ++out.points_in_footprint;
+    highest = std::max(highest, height);
+    if (height > 0.0) {
+      ++out.points_above;
+      sum_sq += height * height;
     }
   }
   if (out.points_in_footprint > 0) out.max_height_m = highest;
