@@ -29,9 +29,8 @@ std::span<const std::size_t> IndicesView(const IndexArray& indices) {
 void BindEnums(py::module_& m) {
   py::enum_<SurfaceChoice>(m, "SurfaceChoice", "Which surface a fit may return.")
       .value("auto", SurfaceChoice::kAuto,
-             "The paraboloid family, a sphere and a cylinder (a sphere or cylinder only when the "
-             "paraboloid is curved, not a plane, and it fits clearly better: "
-             "FitOptions.non_paraboloid_factor).")
+             "The paraboloid family, a sphere and a cylinder (a sphere or cylinder only when it "
+             "fits clearly better: FitOptions.non_paraboloid_factor).")
       .value("plane", SurfaceChoice::kPlane, "A plane only.")
       .value("paraboloid", SurfaceChoice::kParaboloid,
              "The general paraboloid, classified into a plane or a cylindric, circular, elliptic "

@@ -241,9 +241,8 @@ struct Fitter {
     return refined.valid ? refined : c;
   }
 
-  // The general paraboloid, classified and refit; `general_b` receives the general solution and
-  // `flat` whether the classification found it a plane (both curvatures insignificant).
-  Candidate Paraboloids(QuadricVector* general_b, bool* flat = nullptr) {
+  // The general paraboloid, classified and refit; `general_b` receives the general solution.
+  Candidate Paraboloids(QuadricVector* general_b) {
     const Setup general =
         ParaboloidSetup(o.constrain_apex, hf.k, Eigen::Vector3d(0.0, 0.0, hf.spin_rad),
                         Eigen::Vector3d(0.0, 0.0, hf.height_m));
@@ -262,7 +261,6 @@ struct Fitter {
                std::sqrt(std::max(cov(0, 0) + cov(1, 1) - 2.0 * cov(0, 1), 0.0))};
     }
     const Model model = Classify(b.head<2>(), sigma, o);
-    if (flat != nullptr) *flat = model == Model::kPlane;
     if (model == Model::kParaboloid) return Evaluated(sol, &stats);
     Candidate refit = Run(RefitSetup(model, b, o.constrain_apex));
     if (!refit.valid && model != Model::kPlane) refit = Run(PlaneSetup());
@@ -367,14 +365,11 @@ SurfaceFit FitSurface(std::span<const Eigen::Vector3d> points_W, const FitOption
       fit.paraboloid_error_m = chosen.error_m;
       break;
     case SurfaceChoice::kAuto: {
-      bool flat = false;
-      chosen = fitter.Paraboloids(&general_b, &flat);
-      fit.paraboloid_error_m = chosen.error_m;
-      // A plane by the curvature test is no sphere or cylinder (FitOptions::surface).
-      if (flat && chosen.valid) break;
+      chosen = fitter.Paraboloids(&general_b);
       const bool general_ok = general_b.allFinite();
       const Candidate sphere = fitter.Sphere(general_ok ? &general_b : nullptr);
       const Candidate cylinder = fitter.Cylinder(general_ok ? &general_b : nullptr);
+      fit.paraboloid_error_m = chosen.error_m;
       fit.sphere_error_m = sphere.error_m;
       fit.cylinder_error_m = cylinder.error_m;
       // A non-paraboloid only when clearly better (FitOptions::non_paraboloid_factor).

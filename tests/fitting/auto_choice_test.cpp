@@ -136,19 +136,11 @@ TEST(AutoChoice, ANonParaboloidOnlyWhenItFitsClearlyBetter) {
   EXPECT_GE(AutoFraction(SurfaceType::kSphere, {-8, -8}, Boundary::Circle(0.1),
                          SurfaceType::kSphere, 300, eager, kTrials),
             0.97);
-  const auto eager_other = [&](SurfaceType truth, const Eigen::Vector2d& k, const Boundary& b,
-                               int n) {
-    return AutoFraction(truth, k, b, SurfaceType::kSphere, n, eager, kTrials) +
-           AutoFraction(truth, k, b, SurfaceType::kCylinder, n, eager, kTrials);
-  };
-  // Noisy planes stay planes whatever the factor: a paraboloid whose curvatures the covariance
-  // test finds insignificant is not compared with a sphere or cylinder at all (with that
-  // comparison, 30% or more of these 50-point planes came out round at a factor of 1) ...
-  EXPECT_LE(eager_other(SurfaceType::kPlane, {0, 0}, Boundary::Circle(0.1), 50), 0.01);
-  // ... while a curved paraboloid still needs the factor (31% round at 1, none at 0.9 above).
-  EXPECT_GE(
-      eager_other(SurfaceType::kCylindricParaboloid, {0, 6}, Boundary::Rectangle(0.1, 0.1), 300),
-      0.15);
+  EXPECT_GE(AutoFraction(SurfaceType::kPlane, {0, 0}, Boundary::Circle(0.1), SurfaceType::kSphere,
+                         50, eager, kTrials) +
+                AutoFraction(SurfaceType::kPlane, {0, 0}, Boundary::Circle(0.1),
+                             SurfaceType::kCylinder, 50, eager, kTrials),
+            0.3);
 }
 
 TEST(AutoChoice, ReportsTheCandidatesItCompared) {
@@ -169,15 +161,6 @@ TEST(AutoChoice, ReportsTheCandidatesItCompared) {
   EXPECT_TRUE(std::isnan(forced.cylinder_error_m));
   EXPECT_NEAR(forced.sphere_error_m, fit.sphere_error_m, 1e-9);
   EXPECT_NEAR(forced.k.x(), fit.k.x(), 1e-6);
-  // A plane by the curvature test: the sphere and cylinder are not fitted.
-  const Patch plane = test::PatchInView(SurfaceType::kPlane, {0.0, 0.0}, Boundary::Circle(0.1),
-                                        Eigen::Vector3d(0, 0, 1), 1.0, 0.3, rng);
-  const SurfaceFit flat = FitSurface(
-      test::SampleDepthCloud(plane, 300, Eigen::Vector3d::Zero(), test::DepthNoise{}, rng));
-  EXPECT_EQ(flat.surface, SurfaceType::kPlane);
-  EXPECT_GT(flat.paraboloid_error_m, 0.0);
-  EXPECT_TRUE(std::isnan(flat.sphere_error_m));
-  EXPECT_TRUE(std::isnan(flat.cylinder_error_m));
 }
 
 }  // namespace

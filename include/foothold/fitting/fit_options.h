@@ -17,9 +17,8 @@ namespace foothold {
 
 /// Which surface a fit may return.
 enum class SurfaceChoice {
-  /// The paraboloid family, a sphere and a cylinder; a sphere or cylinder only when the
-  /// paraboloid is curved (not a plane by curvature_tolerance's test) and it fits clearly better
-  /// (FitOptions::non_paraboloid_factor).
+  /// The paraboloid family, a sphere and a cylinder; a sphere or cylinder only when it fits
+  /// clearly better (FitOptions::non_paraboloid_factor).
   kAuto,
   /// A plane only.
   kPlane,
@@ -73,17 +72,13 @@ struct FitOptions {
   /// way along the surface).
   bool constrain_apex = true;
 
-  /// kAuto fits a sphere and a cylinder only when the paraboloid's classification is not a plane
-  /// (a neighborhood whose curvatures are insignificant holds no cap a sphere or cylinder could
-  /// tell: on the real Kinect floor this kept 12 floor patches from coming out round), and takes
-  /// one instead of the paraboloid only when its residual standard
+  /// kAuto takes a sphere or cylinder instead of the paraboloid only when its residual standard
   /// error s = sqrt(sum d_i^2 / (n - p)) (d_i the first-order point distance, p the number of
   /// fitted parameters) satisfies s_other <= non_paraboloid_factor * s_paraboloid; between a
   /// sphere and a cylinder that both qualify, the smaller s wins; a noise-free paraboloid (s at
   /// rounding level) stays one (s_other must also be 1e-9 m lower). In (0, 1]. With 1, the extra
-  /// freedom of a sphere or cylinder wins on noise (31% of noisy 300-point cylindric paraboloids
-  /// come out round; planes no longer reach the comparison); 0.9 keeps every plane and
-  /// paraboloid tested, and takes a sphere or cylinder once its cap is
+  /// freedom of a sphere or cylinder wins on noise (60% of noisy 50-point planes come out round);
+  /// 0.9 keeps every plane and paraboloid tested, and takes a sphere or cylinder once its cap is
   /// big enough to tell (10 cm patches, 2.4 mm noise: |k| r = 0.95 always, 0.8 in 15%, 0.5
   /// never; a circular paraboloid fits those as well): tests/fitting/auto_choice_test.cpp.
   double non_paraboloid_factor = 0.9;

@@ -119,8 +119,7 @@ struct SurfaceFit {
   /// RMS of the first-order point-to-surface distances (m) of the returned surface.
   double rms_distance_m = 0.0;
   /// Residual standard errors sqrt(sum d^2 / (n - p)) (m) of the candidates kAuto compared
-  /// (NaN for a candidate that was not fitted: under kAuto, the sphere and cylinder when the
-  /// paraboloid is a plane).
+  /// (NaN for a candidate that was not fitted).
   double paraboloid_error_m = 0.0;
   double sphere_error_m = 0.0;
   double cylinder_error_m = 0.0;
