@@ -2,6 +2,7 @@
 // frame written to PCD; `foothold map BAG --world-frame` over a walk written as a bag with /tf
 // gives the map of the same frames with their trajectory; frame selection, output names,
 // `foothold info BAG`, and the errors.
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -50,8 +51,19 @@ TEST(BagCli, RunOnTheRealBagEqualsRunOnItsFrameAsPcd) {
   ASSERT_EQ(b.exit_code, 0) << b.err;
   const nlohmann::json from_bag = Json(dir / "PointCloud2-1495810421.650581000.json");
   const nlohmann::json from_pcd = Json(dir / "pcd.json");
-  EXPECT_GT(from_bag["patches"].size(), 20u);
   EXPECT_EQ(from_bag["patches"], from_pcd["patches"]);
+  // Flat outdoor ground (SOURCES.md: tilted 1.7 degrees): with the defaults, 47 footholds in the
+  // map, 46 of them under 10 degrees and 30 of those stable (2026-12-22). A shortcut that skipped
+  // the sphere and cylinder candidates of flat neighborhoods once left 37 and 26: their plane
+  // refits fail the coverage test on the rings' gaps.
+  std::size_t flat = 0, flat_stable = 0;
+  for (const nlohmann::json& p : from_bag["patches"]) {
+    if (p["slope"].get<double>() >= 10.0 * M_PI / 180.0) continue;
+    ++flat;
+    flat_stable += p["contact"]["stable"].get<bool>() ? 1 : 0;
+  }
+  EXPECT_GE(flat, 44u);
+  EXPECT_GE(flat_stable, 28u);
   EXPECT_EQ(from_bag["outcomes"], from_pcd["outcomes"]);
   EXPECT_EQ(from_bag["up"], from_pcd["up"]);
 
