@@ -1,5 +1,6 @@
 #include "view/map_geometry.h"
 
+#include "foothold/common/error.h"
 #include "foothold/contact/foot_factory.h"
 #include "foothold/io/patch_json.h"
 #include "foothold/patch/sampling.h"
@@ -33,7 +34,20 @@ std::optional<Pose> PoseOf(const nlohmann::json& object) {
 
 }  // namespace
 
-std::unique_ptr<Foot> ParseMapFoot(const nlohmann::json& foot) {
+const nlohmann::json& MapEntries(const nlohmann::json& map) {
+  RequireValue(map.is_null() || map.is_object(), "map", map.type_name(),
+               "must be a JSON object (or null)");
+  static const nlohmann::json kNone = nlohmann::json::array();
+  const nlohmann::json& entries =
+      map.is_object() && map.contains("patches") ? map["patches"] : kNone;
+  RequireValue(entries.is_array(), "map.patches", entries.type_name(),
+               "must be an array of patch objects");
+  return entries;
+}
+
+std::unique_ptr<Foot> ParseMapFoot(const nlohmann::json& map) {
+  if (!map.is_object() || !map.contains("foot")) return nullptr;
+  const nlohmann::json& foot = map["foot"];
   if (!foot.is_string()) return nullptr;
   try {
     return ParseFoot(foot.get_ref<const std::string&>());

@@ -16,9 +16,14 @@
 
 namespace foothold::internal {
 
+/// The patch entries of a map file, map["patches"] (an empty array when the map is null or has
+/// none). Throws std::invalid_argument when the map is not an object (or null) or its patches
+/// are not an array.
+const nlohmann::json& MapEntries(const nlohmann::json& map);
+
 /// The foot of map["foot"] as ParseFoot reads it (foot_factory.h): "rect:LxW" (a sole L m long,
-/// W m wide) or "sphere:R"; null when `foot` is missing or not understood.
-std::unique_ptr<Foot> ParseMapFoot(const nlohmann::json& foot);
+/// W m wide) or "sphere:R"; null when the map has none or it is not understood.
+std::unique_ptr<Foot> ParseMapFoot(const nlohmann::json& map);
 
 /// The patch of a map entry (PatchFromJson, patch_json.h), or nothing when its fields are
 /// missing or invalid.

@@ -42,15 +42,8 @@ void MapMarkerOptions::Validate() const {
 
 std::vector<MapMarker> MapMarkers(const nlohmann::json& map, const MapMarkerOptions& options) {
   options.Validate();
-  RequireValue(map.is_null() || map.is_object(), "map", map.type_name(),
-               "must be a JSON object (or null)");
-  const nlohmann::json empty = nlohmann::json::array();
-  const nlohmann::json& entries =
-      map.is_object() && map.contains("patches") ? map["patches"] : empty;
-  RequireValue(entries.is_array(), "map.patches", entries.type_name(),
-               "must be an array of patch objects");
-  const std::unique_ptr<Foot> foot =
-      internal::ParseMapFoot(map.is_object() && map.contains("foot") ? map["foot"] : nullptr);
+  const nlohmann::json& entries = internal::MapEntries(map);
+  const std::unique_ptr<Foot> foot = internal::ParseMapFoot(map);
   // A spherical foot is drawn as a sphere of its footprint radius, a flat sole by its outline.
   const bool ball = foot && foot->Kind() == "sphere";
   const MapMarkerShape sole_shape =

@@ -189,13 +189,7 @@ void WritePngView(const std::filesystem::path& path, const PointCloud& cloud,
                   const nlohmann::json& map, int width, int height) {
   RequireValue(width >= 16 && width <= 8192, "width", width, "must be in [16, 8192] (px)");
   RequireValue(height >= 16 && height <= 8192, "height", height, "must be in [16, 8192] (px)");
-  RequireValue(map.is_null() || map.is_object(), "map", map.type_name(),
-               "must be a JSON object (or null)");
-  const nlohmann::json empty = nlohmann::json::array();
-  const nlohmann::json& entries =
-      map.is_object() && map.contains("patches") ? map["patches"] : empty;
-  RequireValue(entries.is_array(), "map.patches", entries.type_name(),
-               "must be an array of patch objects");
+  const nlohmann::json& entries = internal::MapEntries(map);
 
   Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
   if (map.is_object() && map.contains("up") && map["up"].is_array() && map["up"].size() == 3 &&
@@ -205,8 +199,7 @@ void WritePngView(const std::filesystem::path& path, const PointCloud& cloud,
                             map["up"][2].get<double>());
     if (u.allFinite() && u.norm() > 0.0) up = u.normalized();
   }
-  const std::unique_ptr<Foot> foot =
-      internal::ParseMapFoot(map.is_object() && map.contains("foot") ? map["foot"] : nullptr);
+  const std::unique_ptr<Foot> foot = internal::ParseMapFoot(map);
   // A ball is drawn as a sphere of its footprint radius, a flat sole by its own outline.
   const bool ball = foot && foot->Kind() == "sphere";
 
