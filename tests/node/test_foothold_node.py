@@ -104,6 +104,19 @@ class Listener:
             time.sleep(0.05)
         raise AssertionError(f"{len(self.maps)} maps, {len(self.markers)} markers after {timeout_s} s")
 
+    def quiet_maps(self, quiet_s, timeout_s):
+        """The maps received once none has come for quiet_s seconds (within timeout_s)."""
+        deadline = time.monotonic() + timeout_s
+        count, since = -1, time.monotonic()
+        while time.monotonic() < deadline:
+            with self.lock:
+                if len(self.maps) != count:
+                    count, since = len(self.maps), time.monotonic()
+                elif time.monotonic() - since >= quiet_s:
+                    return list(self.maps)
+            time.sleep(0.05)
+        raise AssertionError(f"maps still coming after {timeout_s} s")
+
     def close(self):
         for s in self.subscribers:
             s.unregister()
@@ -227,9 +240,10 @@ def test_node_drops_clouds_it_cannot_keep_up_with(ros):
                                       stdout=subprocess.DEVNULL)
             try:
                 # The burst ends 0.8 s in; the worker then has one cloud in hand and one waiting.
-                time.sleep(3.0)
-                with listener.lock:
-                    maps = list(listener.maps)
+                # Wait for the first map, then until no new one comes for 3 s: on a loaded
+                # machine the worker can take seconds (a fixed 3 s wait once saw no map at all).
+                listener.wait(1, timeout_s=60)
+                maps = listener.quiet_maps(quiet_s=3.0, timeout_s=60)
             finally:
                 player.terminate()
                 player.wait(timeout=10)
