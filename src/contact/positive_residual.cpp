@@ -10,8 +10,7 @@
 namespace foothold {
 namespace {
 
-// Half sides of a box about the sole centre that holds the footprint: the rectangle itself, or
-// the footprint's circumscribed disc.
+// FootprintHalfBox with the foot's type known.
 Eigen::Vector2d FootprintBox(const RectangularFoot& foot) {
   return {foot.length_m() / 2.0, foot.width_m() / 2.0};
 }
@@ -28,6 +27,9 @@ PositiveResidual Compute(const FootType& foot, const Pose& X_WS, std::size_t n, 
                threshold_m, "must be finite and >= 0 (m)");
   PositiveResidual out;
   out.threshold_m = threshold_m;
+  // Counted in locals: out's fields would be stored back on every point.
+  std::size_t in_footprint = 0;
+  std::size_t above = 0;
   double sum_sq = 0.0;
   double highest = -std::numeric_limits<double>::infinity();
   // p_S = R^T (p_W - t) a row at a time: most points of a search ball lie outside the
@@ -45,13 +47,15 @@ PositiveResidual Compute(const FootType& foot, const Pose& X_WS, std::size_t n, 
     const Eigen::Vector2d xy(x, y);
     if (!foot.InFootprint(xy)) continue;
     const double height = R_SW.row(2).dot(d) - foot.SoleHeight(xy);
-    ++out.points_in_footprint;
+    ++in_footprint;
     highest = std::max(highest, height);
     if (height > 0.0) {
-      ++out.points_above;
+      ++above;
       sum_sq += height * height;
     }
   }
+  out.points_in_footprint = in_footprint;
+  out.points_above = above;
   if (out.points_in_footprint > 0) out.max_height_m = highest;
   if (out.points_above > 0) out.rms_m = std::sqrt(sum_sq / static_cast<double>(out.points_above));
   out.risky = out.rms_m > threshold_m;
@@ -69,6 +73,11 @@ PositiveResidual Dispatch(const Foot& foot, const Pose& X_WS, std::size_t n, Poi
 }
 
 }  // namespace
+
+Eigen::Vector2d FootprintHalfBox(const Foot& foot) {
+  if (const auto* rect = dynamic_cast<const RectangularFoot*>(&foot)) return FootprintBox(*rect);
+  return FootprintBox(foot);
+}
 
 PositiveResidual ComputePositiveResidual(const Foot& foot, const Pose& X_WS,
                                          std::span<const Eigen::Vector3f> cloud_W,

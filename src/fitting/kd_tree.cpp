@@ -47,8 +47,20 @@ class ExactRadiusSet {
 
   bool full() const { return true; }
   double worstDist() const { return prune_sq_; }
+  // Also collect the hits over a box into `over` (RadiusOverBox).
+  void AlsoOverBox(const Eigen::Matrix<double, 2, 3>& axes, const Eigen::Vector2d& half,
+                   std::vector<std::size_t>* over) {
+    axes_ = axes;
+    half_ = half;
+    over_ = over;
+  }
+
   bool addPoint(double /*tree_distance_sq*/, std::uint32_t i) {
-    if (WithinRadius(points_[i], center_, radius_sq_)) out_->push_back(original_[i]);
+    if (!WithinRadius(points_[i], center_, radius_sq_)) return true;
+    out_->push_back(original_[i]);
+    if (over_ != nullptr && WithinBox(points_[i], center_, axes_, half_)) {
+      over_->push_back(original_[i]);
+    }
     return true;
   }
 
@@ -59,6 +71,9 @@ class ExactRadiusSet {
   double radius_sq_;
   double prune_sq_;
   std::vector<std::size_t>* out_;
+  Eigen::Matrix<double, 2, 3> axes_ = Eigen::Matrix<double, 2, 3>::Zero();
+  Eigen::Vector2d half_ = Eigen::Vector2d::Zero();
+  std::vector<std::size_t>* over_ = nullptr;
 };
 
 }  // namespace
@@ -93,6 +108,17 @@ void KdTree::Radius(const Eigen::Vector3d& center, double radius_m,
                     std::vector<std::size_t>* out) const {
   if (impl_->points.empty()) return;
   ExactRadiusSet result(impl_->points, impl_->original, center, radius_m * radius_m, out);
+  const double query[3] = {center.x(), center.y(), center.z()};
+  impl_->tree->findNeighbors(result, query, nanoflann::SearchParams(32, 0.0f, false));
+}
+
+void KdTree::RadiusOverBox(const Eigen::Vector3d& center, double radius_m,
+                           const Eigen::Matrix<double, 2, 3>& axes, const Eigen::Vector2d& half_m,
+                           std::vector<std::size_t>* out,
+                           std::vector<std::size_t>* over_box) const {
+  if (impl_->points.empty()) return;
+  ExactRadiusSet result(impl_->points, impl_->original, center, radius_m * radius_m, out);
+  result.AlsoOverBox(axes, half_m, over_box);
   const double query[3] = {center.x(), center.y(), center.z()};
   impl_->tree->findNeighbors(result, query, nanoflann::SearchParams(32, 0.0f, false));
 }

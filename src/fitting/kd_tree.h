@@ -25,6 +25,12 @@ class KdTree {
   /// |p - center|^2 <= radius^2 (internal::WithinRadius).
   void Radius(const Eigen::Vector3d& center, double radius_m, std::vector<std::size_t>* out) const;
 
+  /// Radius into `out`, and into `over_box`, in no particular order, those of its points with
+  /// internal::WithinBox(p, center, axes, half_m).
+  void RadiusOverBox(const Eigen::Vector3d& center, double radius_m,
+                     const Eigen::Matrix<double, 2, 3>& axes, const Eigen::Vector2d& half_m,
+                     std::vector<std::size_t>* out, std::vector<std::size_t>* over_box) const;
+
   /// The index of a nearest valid point and its squared distance (m^2); ties are broken
   /// arbitrarily. Requires size() > 0.
   std::pair<std::size_t, double> Nearest(const Eigen::Vector3d& center) const;

@@ -42,8 +42,10 @@ std::vector<std::size_t> NeighborhoodIndex::Radius(const Eigen::Vector3d& center
   return indices;
 }
 
-void NeighborhoodIndex::Radius(const Eigen::Vector3d& center_W, double radius_m,
-                               std::vector<std::size_t>* indices) const {
+namespace {
+
+void RequireQuery(const Eigen::Vector3d& center_W, double radius_m,
+                  const std::vector<std::size_t>* indices) {
   RequireValue(indices != nullptr, "indices", "null", "must point to a vector");
   for (int i = 0; i < 3; ++i) {
     RequireValue(std::isfinite(center_W(i)), "center_W[" + std::to_string(i) + "]", center_W(i),
@@ -51,6 +53,13 @@ void NeighborhoodIndex::Radius(const Eigen::Vector3d& center_W, double radius_m,
   }
   RequireValue(std::isfinite(radius_m) && radius_m >= 0.0, "radius_m", radius_m,
                "must satisfy 0 <= radius < inf (m)");
+}
+
+}  // namespace
+
+void NeighborhoodIndex::Radius(const Eigen::Vector3d& center_W, double radius_m,
+                               std::vector<std::size_t>* indices) const {
+  RequireQuery(center_W, radius_m, indices);
   indices->clear();
   if (impl_->window) {
     impl_->window->Radius(center_W, radius_m, indices);
@@ -58,6 +67,33 @@ void NeighborhoodIndex::Radius(const Eigen::Vector3d& center_W, double radius_m,
     impl_->tree->Radius(center_W, radius_m, indices);
     std::sort(indices->begin(), indices->end());
   }
+}
+
+void NeighborhoodIndex::RadiusOverBox(const Eigen::Vector3d& center_W, double radius_m,
+                                      const Eigen::Matrix<double, 2, 3>& axes_W,
+                                      const Eigen::Vector2d& half_m,
+                                      std::vector<std::size_t>* indices,
+                                      std::vector<std::size_t>* over_box) const {
+  RequireQuery(center_W, radius_m, indices);
+  RequireValue(over_box != nullptr, "over_box", "null", "must point to a vector");
+  RequireValue(over_box != indices, "over_box", "the indices vector",
+               "must be another vector than indices");
+  for (int k = 0; k < 2; ++k) {
+    const double norm = axes_W.row(k).norm();
+    RequireValue(std::isfinite(norm) && norm <= 1.0 + 1e-6, "axes_W.row(" + std::to_string(k) + ")",
+                 axes_W.row(k), "must be finite with norm <= 1 + 1e-6");
+    RequireValue(std::isfinite(half_m(k)) && half_m(k) >= 0.0, "half_m[" + std::to_string(k) + "]",
+                 half_m(k), "must be finite and >= 0 (m)");
+  }
+  indices->clear();
+  over_box->clear();
+  if (impl_->window) {
+    impl_->window->RadiusOverBox(center_W, radius_m, axes_W, half_m, indices, over_box);
+    return;
+  }
+  impl_->tree->RadiusOverBox(center_W, radius_m, axes_W, half_m, indices, over_box);
+  std::sort(indices->begin(), indices->end());
+  std::sort(over_box->begin(), over_box->end());
 }
 
 NeighborhoodSearch NeighborhoodIndex::method() const {

@@ -286,7 +286,37 @@ PinholeWindow::FloatBand PinholeWindow::MakeFloatBand(const Eigen::Vector3d& cen
 
 void PinholeWindow::Radius(const Eigen::Vector3d& center, double radius_m,
                            std::vector<std::size_t>* out) const {
+  Scan<false>(center, radius_m, nullptr, out, nullptr);
+}
+
+void PinholeWindow::RadiusOverBox(const Eigen::Vector3d& center, double radius_m,
+                                  const Eigen::Matrix<double, 2, 3>& axes,
+                                  const Eigen::Vector2d& half_m, std::vector<std::size_t>* out,
+                                  std::vector<std::size_t>* over_box) const {
+  // The margin. For a hit p of the ball, d = p - c, |d|_1 <= sqrt(3) r (1 + 2^-50), and a row a
+  // with |a_j| <= alpha = 1 + 1e-6, the scan's float coordinate x_f = fl(sum fl(a_j) e_j),
+  // e_j = fl(p_j - fl(c_j)), is within
+  //     |x_f - a . d| <= alpha u (5 |d|_1 + |c|_1) (1 + 1e-4),   u = 2^-24,
+  // of the exact one: |e_j - d_j| <= u (1 + u) |c_j| + u |d_j| (fl(c_j) and the subtraction),
+  // |fl(a_j) - a_j| <= u alpha, and the three-term sum rounds by at most
+  // gamma_3 = 3u / (1 - 3u) of sum |fl(a_j) e_j| (with or without fused multiply-adds); the
+  // terms of order u^2 fit in the 1e-4. The double a . d of ComputePositiveResidual is within
+  // 1e-15 |d|_1 of exact, which the 1e-4 covers too. So every hit with |a . d| <= h in double has
+  // |x_f| <= h + m for m = 1.001 u (9 r + |c|_1) (5 sqrt(3) < 8.67), and the scan keeps the hits
+  // with |x_f| <= fl(h + m) rounded up: a superset, never missing one.
+  const double m = 1.001 * 0x1p-24 * (9.0 * std::abs(radius_m) + center.cwiseAbs().sum());
+  FloatBox box;
+  box.axes = axes.cast<float>();
+  box.half_x = std::nextafter(static_cast<float>(half_m.x() + m), INFINITY);
+  box.half_y = std::nextafter(static_cast<float>(half_m.y() + m), INFINITY);
+  Scan<true>(center, radius_m, &box, out, over_box);
+}
+
+template <bool kOverBox>
+void PinholeWindow::Scan(const Eigen::Vector3d& center, double radius_m, const FloatBox* box,
+                         std::vector<std::size_t>* out, std::vector<std::size_t>* over_box) const {
   const double r = radius_m;
+  const std::size_t first_over = kOverBox ? over_box->size() : 0;
   const double r2 = r * r;
   const std::size_t first = out->size();
   const Eigen::Vector3d qc = Q_.transpose() * (center - origin_);
@@ -333,11 +363,23 @@ void PinholeWindow::Radius(const Eigen::Vector3d& center, double radius_m,
     constexpr int kChunk = 256;
     std::array<std::size_t, kChunk> hits;
     std::array<std::int32_t, kChunk> verdict;
+    // With a box: 1 when the float coordinates along its axes are within its widened sides.
+    std::array<std::int32_t, kChunk> in_box{};
+    std::array<std::size_t, kChunk> box_hits;
+    float a00 = 0.0f, a01 = 0.0f, a02 = 0.0f, a10 = 0.0f, a11 = 0.0f, a12 = 0.0f;
+    float half_x = 0.0f, half_y = 0.0f;
+    if constexpr (kOverBox) {
+      a00 = box->axes(0, 0), a01 = box->axes(0, 1), a02 = box->axes(0, 2);
+      a10 = box->axes(1, 0), a11 = box->axes(1, 1), a12 = box->axes(1, 2);
+      half_x = box->half_x, half_y = box->half_y;
+    }
     // The window's pixels bound its hits: one allocation instead of a vector grown (and copied)
     // a dozen times for a few thousand neighbors.
     if (r0 <= r1 && c0 <= c1) {
-      out->reserve(out->size() +
-                   static_cast<std::size_t>(r1 - r0 + 1) * static_cast<std::size_t>(c1 - c0 + 1));
+      const std::size_t pixels =
+          static_cast<std::size_t>(r1 - r0 + 1) * static_cast<std::size_t>(c1 - c0 + 1);
+      out->reserve(out->size() + pixels);
+      if constexpr (kOverBox) over_box->reserve(over_box->size() + pixels);
     }
     const FloatBand band = MakeFloatBand(center, r, r2);
     const Eigen::Vector3d c = center;
@@ -358,26 +400,60 @@ void PinholeWindow::Radius(const Eigen::Vector3d& center, double radius_m,
           // 2: surely within, 1: undecided, 0: surely not (and NaN: an invalid pixel).
           verdict[k] = static_cast<std::int32_t>(d2 <= band.inside) +
                        static_cast<std::int32_t>(d2 <= band.outside);
+          if constexpr (kOverBox) {
+            const float bx = a00 * dx + a01 * dy + a02 * dz;
+            const float by = a10 * dx + a11 * dy + a12 * dz;
+            in_box[k] = static_cast<std::int32_t>(std::abs(bx) <= half_x) &
+                        static_cast<std::int32_t>(std::abs(by) <= half_y);
+          }
         }
         std::size_t count = 0;
+        std::size_t box_count = 0;
         for (int k = 0; k < length; ++k) {
           const std::size_t i = from + static_cast<std::size_t>(k);
           std::int32_t v = verdict[k];
           if (v == 1) v = WithinRadius(Eigen::Vector3f(x_[i], y_[i], z_[i]), c, r2) ? 2 : 0;
           hits[count] = i;
           count += static_cast<std::size_t>(v >> 1);
+          if constexpr (kOverBox) {
+            box_hits[box_count] = i;
+            box_count += static_cast<std::size_t>((v >> 1) & in_box[k]);
+          }
         }
         out->insert(out->end(), hits.begin(), hits.begin() + static_cast<std::ptrdiff_t>(count));
+        if constexpr (kOverBox) {
+          over_box->insert(over_box->end(), box_hits.begin(),
+                           box_hits.begin() + static_cast<std::ptrdiff_t>(box_count));
+        }
       }
     }
   }
   if (!exceptions_.empty()) {
     const std::size_t middle = out->size();
+    const std::size_t middle_over = kOverBox ? over_box->size() : 0;
     for (std::size_t k = 0; k < exceptions_.size(); ++k) {
-      if (WithinRadius(exception_points_[k], center, r2)) out->push_back(exceptions_[k]);
+      const Eigen::Vector3f& p = exception_points_[k];
+      if (!WithinRadius(p, center, r2)) continue;
+      out->push_back(exceptions_[k]);
+      if constexpr (kOverBox) {
+        // The same float test as the scan's (so the same margin holds).
+        const float dx = p.x() - static_cast<float>(center.x());
+        const float dy = p.y() - static_cast<float>(center.y());
+        const float dz = p.z() - static_cast<float>(center.z());
+        const float bx = box->axes(0, 0) * dx + box->axes(0, 1) * dy + box->axes(0, 2) * dz;
+        const float by = box->axes(1, 0) * dx + box->axes(1, 1) * dy + box->axes(1, 2) * dz;
+        if (std::abs(bx) <= box->half_x && std::abs(by) <= box->half_y) {
+          over_box->push_back(exceptions_[k]);
+        }
+      }
     }
     std::inplace_merge(out->begin() + static_cast<std::ptrdiff_t>(first),
                        out->begin() + static_cast<std::ptrdiff_t>(middle), out->end());
+    if constexpr (kOverBox) {
+      std::inplace_merge(over_box->begin() + static_cast<std::ptrdiff_t>(first_over),
+                         over_box->begin() + static_cast<std::ptrdiff_t>(middle_over),
+                         over_box->end());
+    }
   }
 }
 

@@ -50,6 +50,13 @@ class PinholeWindow {
   /// internal::WithinRadius(p, center, radius^2).
   void Radius(const Eigen::Vector3d& center, double radius_m, std::vector<std::size_t>* out) const;
 
+  /// Radius into `out`, and into `over_box` the hits whose float coordinates along the rows of
+  /// `axes` (norm <= 1 + 1e-6) from `center` are within `half_m` widened by the proven margin
+  /// of NeighborhoodIndex::RadiusOverBox (a superset of the hits over the box in double).
+  void RadiusOverBox(const Eigen::Vector3d& center, double radius_m,
+                     const Eigen::Matrix<double, 2, 3>& axes, const Eigen::Vector2d& half_m,
+                     std::vector<std::size_t>* out, std::vector<std::size_t>* over_box) const;
+
   /// The measured model error eps of (M2) (normalized image units) and the exception count.
   double model_error() const { return eps_; }
   std::size_t exception_count() const { return exceptions_.size(); }
@@ -65,6 +72,17 @@ class PinholeWindow {
     float outside = 0.0f;
   };
   FloatBand MakeFloatBand(const Eigen::Vector3d& center, double r, double r2) const;
+
+  // The box of RadiusOverBox in float: its axes and its half sides widened by the margin.
+  struct FloatBox {
+    Eigen::Matrix<float, 2, 3> axes;
+    float half_x = 0.0f;
+    float half_y = 0.0f;
+  };
+  // Both searches: over_box and box are null for Radius.
+  template <bool kOverBox>
+  void Scan(const Eigen::Vector3d& center, double radius_m, const FloatBox* box,
+            std::vector<std::size_t>* out, std::vector<std::size_t>* over_box) const;
 
   int width_ = 0;
   int height_ = 0;

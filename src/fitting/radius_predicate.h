@@ -26,4 +26,12 @@ inline bool WithinRadius(const Eigen::Vector3f& p, const Eigen::Vector3d& c, dou
   return SquaredDistance(p, c) <= radius_sq;
 }
 
+/// The box test of NeighborhoodIndex::RadiusOverBox in double: |a_k . (p - c)| <= h_k for the
+/// rows a_k of `axes`, k = 0, 1 (as ComputePositiveResidual places a point over a sole).
+inline bool WithinBox(const Eigen::Vector3f& p, const Eigen::Vector3d& c,
+                      const Eigen::Matrix<double, 2, 3>& axes, const Eigen::Vector2d& half) {
+  const Eigen::Vector3d d = p.cast<double>() - c;
+  return std::abs(axes.row(0).dot(d)) <= half.x() && std::abs(axes.row(1).dot(d)) <= half.y();
+}
+
 }  // namespace foothold::internal

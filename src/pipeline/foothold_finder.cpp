@@ -287,11 +287,14 @@ void FootholdFinder::Analyze(SeedResult* seed,
     return;
   }
   Contact& contact = *analysis.contact;
-  // The positive residual against the cloud points near the sole (pipeline_options_.h).
+  // The positive residual against the cloud points near the sole (pipeline_options_.h): over
+  // the ball's points that may lie over the footprint, the same residual as over the whole ball.
   std::vector<std::size_t> near;
-  index_.Radius(contact.X_WS.t(), reach_ball_m_, &near);
-  contact.residual =
-      ComputePositiveResidual(foot_, contact.X_WS, cloud_.points, near, query.residual_threshold_m);
+  std::vector<std::size_t> over_sole;
+  index_.RadiusOverBox(contact.X_WS.t(), reach_ball_m_, contact.X_WS.R().leftCols<2>().transpose(),
+                       FootprintHalfBox(foot_), &near, &over_sole);
+  contact.residual = ComputePositiveResidual(foot_, contact.X_WS, cloud_.points, over_sole,
+                                             query.residual_threshold_m);
   // The footprint cells follow the sampling as the coverage cells do: the finest grid whose
   // cells are at least the stripe spacing on the sole, so that the stripes of a far depth image
   // are not unseen ground.

@@ -11,6 +11,8 @@
 
 #include "foothold/contact/rectangular_foot.h"
 #include "foothold/contact/spherical_foot.h"
+#include "foothold/fitting/neighborhood.h"
+#include "support/depth_camera_sim.h"
 
 namespace foothold {
 namespace {
@@ -188,6 +190,69 @@ TEST(PositiveResidual, TheRectangularSoleEqualsItsVirtualInterface) {
   EXPECT_EQ(a.points_above, b.points_above);
   EXPECT_EQ(a.rms_m, b.rms_m);
   EXPECT_EQ(a.max_height_m, b.max_height_m);
+}
+
+TEST(PositiveResidual, FootprintHalfBoxHoldsTheFootprint) {
+  const RectangularFoot rect(0.2, 0.1);
+  const SphericalFoot ball(0.04);
+  EXPECT_EQ(FootprintHalfBox(rect), Eigen::Vector2d(0.1, 0.05));
+  EXPECT_EQ(FootprintHalfBox(ball), Eigen::Vector2d(0.04, 0.04));
+  EXPECT_EQ(FootprintHalfBox(Forwarding(rect)), Eigen::Vector2d::Constant(rect.FootprintRadius()));
+  std::mt19937 rng(33);
+  std::uniform_real_distribution<double> u(-0.2, 0.2);
+  for (const Foot* foot : {static_cast<const Foot*>(&rect), static_cast<const Foot*>(&ball)}) {
+    const Eigen::Vector2d half = FootprintHalfBox(*foot);
+    for (int i = 0; i < 20000; ++i) {
+      const Eigen::Vector2d p(u(rng), u(rng));
+      if (foot->InFootprint(p)) {
+        ASSERT_LE(std::abs(p.x()), half.x());
+        ASSERT_LE(std::abs(p.y()), half.y());
+      }
+    }
+  }
+}
+
+// The pipeline reads the residual over RadiusOverBox's points over the footprint's box instead of
+// the whole ball: the result must be the same, bit for bit, for both feet and search methods.
+TEST(PositiveResidual, OverTheBoxOfARadiusSearchEqualsOverTheBall) {
+  const PointCloud cloud =
+      test::RenderDepth(test::SimCamera{}, test::DefaultScene(), 0.05, 0.002, 4);
+  const RectangularFoot rect(0.2, 0.1);
+  const SphericalFoot ball(0.05);
+  std::mt19937 rng(34);
+  std::uniform_int_distribution<std::size_t> pick(0, cloud.points.size() - 1);
+  std::uniform_real_distribution<double> tilt(-0.3, 0.3);
+  std::uniform_real_distribution<double> yaw(-M_PI, M_PI);
+  std::uniform_real_distribution<double> lift(-0.01, 0.01);
+  for (const NeighborhoodSearch method : {NeighborhoodSearch::kAuto, NeighborhoodSearch::kKdTree}) {
+    const NeighborhoodIndex index(cloud, method);
+    std::size_t in_footprint = 0;
+    std::vector<std::size_t> near;
+    std::vector<std::size_t> over;
+    for (int q = 0; q < 80; ++q) {
+      const Eigen::Vector3f& p = cloud.points[pick(rng)];
+      if (!p.allFinite()) continue;
+      const Foot& foot = q % 3 == 2 ? static_cast<const Foot&>(ball) : rect;
+      // A sole about the scene's up (the camera's -y rotated by the pitch), tilted and turned.
+      const Eigen::Matrix3d R_WS =
+          (Eigen::AngleAxisd(tilt(rng), Eigen::Vector3d::UnitX()) *
+           Eigen::AngleAxisd(tilt(rng), Eigen::Vector3d::UnitY()) *
+           Eigen::AngleAxisd(yaw(rng), Eigen::Vector3d(0.0, -0.82, -0.57).normalized()))
+              .toRotationMatrix();
+      const Pose X_WS = Pose::FromRotation(R_WS, p.cast<double>() + lift(rng) * R_WS.col(2));
+      index.RadiusOverBox(X_WS.t(), 0.19, R_WS.leftCols<2>().transpose(), FootprintHalfBox(foot),
+                          &near, &over);
+      const PositiveResidual a = ComputePositiveResidual(foot, X_WS, cloud.points, near, 0.002);
+      const PositiveResidual b = ComputePositiveResidual(foot, X_WS, cloud.points, over, 0.002);
+      ASSERT_EQ(a.points_in_footprint, b.points_in_footprint) << q;
+      ASSERT_EQ(a.points_above, b.points_above) << q;
+      ASSERT_EQ(a.rms_m, b.rms_m) << q;
+      ASSERT_EQ(a.max_height_m, b.max_height_m) << q;
+      ASSERT_LT(over.size(), near.size()) << q;
+      in_footprint += a.points_in_footprint;
+    }
+    EXPECT_GT(in_footprint, 10000u);
+  }
 }
 
 TEST(PositiveResidual, BadThresholdThrows) {

@@ -5,6 +5,7 @@
 #include <limits>
 #include <random>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -57,7 +58,7 @@ std::vector<Eigen::Vector3d> QueryCentres(const PointCloud& cloud, int count,
   std::uniform_real_distribution<double> u(-0.2, 0.2);
   while (static_cast<int>(centres.size()) < count) {
     const Eigen::Vector3f& p = cloud.points[pick(rng)];
-    if (!std::isfinite(p.x())) continue;
+    if (!p.allFinite()) continue;
     Eigen::Vector3d c = p.cast<double>();
     if (centres.size() % 3 == 1) c += Eigen::Vector3d(u(rng), u(rng), u(rng));  // off-surface
     centres.push_back(c);
@@ -278,6 +279,148 @@ TEST(NeighborhoodIndex, IndependentOfTheSourceCloudsLifetime) {
   cloud.reset();
   EXPECT_EQ(index.Radius(Eigen::Vector3d::Zero(), 0.5),
             BruteForce(copy, Eigen::Vector3d::Zero(), 0.5));
+}
+
+// The box of RadiusOverBox, written out independently: |a_k . (p - c)| <= h_k in double.
+bool OverBox(const Eigen::Vector3f& p, const Eigen::Vector3d& c,
+             const Eigen::Matrix<double, 2, 3>& axes, const Eigen::Vector2d& half, double slack) {
+  const Eigen::Vector3d d = p.cast<double>() - c;
+  return std::abs(axes.row(0).dot(d)) <= half.x() + slack &&
+         std::abs(axes.row(1).dot(d)) <= half.y() + slack;
+}
+
+// Checks one RadiusOverBox query against the brute force: the ball as Radius gives it, and over
+// the box every point of the ball that is over it in double, in increasing order, plus only
+// points within the documented margin of it. Returns the number of points over the box.
+std::size_t ExpectOverBox(const NeighborhoodIndex& index, const PointCloud& cloud,
+                          const Eigen::Vector3d& c, double r,
+                          const Eigen::Matrix<double, 2, 3>& axes, const Eigen::Vector2d& half) {
+  std::vector<std::size_t> ball;
+  std::vector<std::size_t> over;
+  index.RadiusOverBox(c, r, axes, half, &ball, &over);
+  const std::vector<std::size_t> expected = BruteForce(cloud, c, r);
+  EXPECT_EQ(ball, expected) << "c " << c.transpose() << " r " << r;
+  EXPECT_TRUE(std::is_sorted(over.begin(), over.end()));
+  EXPECT_TRUE(std::includes(ball.begin(), ball.end(), over.begin(), over.end()));
+  const double margin = 1e-6 * (c.cwiseAbs().sum() + r);
+  std::size_t exact = 0;
+  for (const std::size_t i : expected) {
+    const bool in = OverBox(cloud.points[i], c, axes, half, 0.0);
+    const bool listed = std::binary_search(over.begin(), over.end(), i);
+    if (in) {
+      ++exact;
+      EXPECT_TRUE(listed) << "point " << i << " over the box is missing, c " << c.transpose();
+    } else if (listed) {
+      EXPECT_TRUE(OverBox(cloud.points[i], c, axes, half, margin))
+          << "point " << i << " is listed beyond the margin";
+    }
+  }
+  return exact;
+}
+
+// A random box orientation: level with a random yaw (a sole on flat ground), or any rotation.
+Eigen::Matrix<double, 2, 3> RandomAxes(int q, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  std::normal_distribution<double> normal;
+  const Eigen::Vector3d axis =
+      q % 2 == 0 ? Eigen::Vector3d::UnitZ()
+                 : Eigen::Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
+  return Eigen::AngleAxisd(angle(rng), axis).toRotationMatrix().topRows<2>();
+}
+
+// RadiusOverBox on random boxes, with both search methods, on a depth image (with some (0, 0, 0)
+// returns, which the window checks outside its pixels) and on an unorganized cloud.
+TEST(NeighborhoodIndex, RadiusOverBoxFindsTheBallAndEveryPointOverTheBox) {
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> side(0.0, 0.2);
+  PointCloud depth = SimulatedCloud(8);
+  for (std::size_t i = 0; i < depth.points.size(); i += 1009) depth.points[i].setZero();
+  const PointCloud random = RandomCloud(3000, 0.1, rng);
+  for (const PointCloud* cloud : {static_cast<const PointCloud*>(&depth), &random}) {
+    for (const NeighborhoodSearch method :
+         {NeighborhoodSearch::kAuto, NeighborhoodSearch::kKdTree}) {
+      const NeighborhoodIndex index(*cloud, method);
+      std::size_t over = 0;
+      int q = 0;
+      for (const Eigen::Vector3d& c : QueryCentres(*cloud, 60, rng)) {
+        over += ExpectOverBox(index, *cloud, c, q % 5 == 0 ? 0.6 : 0.19, RandomAxes(q, rng),
+                              Eigen::Vector2d(side(rng), side(rng)));
+        ++q;
+      }
+      EXPECT_GT(over, 500u);
+    }
+  }
+  // Around the zero returns at the camera centre.
+  const NeighborhoodIndex window(depth);
+  EXPECT_GT(ExpectOverBox(window, depth, Eigen::Vector3d::Zero(), 0.05, RandomAxes(1, rng),
+                          Eigen::Vector2d(0.1, 0.05)),
+            100u);
+}
+
+// Boxes whose sides pass exactly through points of the ball (in double), near the origin and far
+// from it, where float's spacing grows: the window's float box test must keep every one of them
+// (a test in float without the proven margin loses some).
+TEST(NeighborhoodIndex, RadiusOverBoxKeepsPointsOnTheBoxSides) {
+  std::mt19937_64 rng(41);
+  const PointCloud camera = SimulatedCloud(9);
+  for (const double offset : {0.0, 1e3, 2e4}) {
+    PointCloud cloud = test::TransformCloud(camera, Eigen::Matrix3d::Identity(),
+                                            Eigen::Vector3d(offset, -0.5 * offset, 0.0));
+    cloud.has_viewpoint = offset > 0.0;
+    cloud.sensor_origin = Eigen::Vector3d(offset, -0.5 * offset, 0.0);
+    const NeighborhoodIndex window(cloud);
+    ASSERT_EQ(window.method(), NeighborhoodSearch::kImageWindow) << offset;
+    std::size_t on_sides = 0;
+    int q = 0;
+    for (const Eigen::Vector3d& c : QueryCentres(cloud, 40, rng)) {
+      const Eigen::Matrix<double, 2, 3> axes = RandomAxes(q++, rng);
+      // Each side through a ball point: the box's half sides are those points' coordinates.
+      const std::vector<std::size_t> ball = BruteForce(cloud, c, 0.19);
+      if (ball.size() < 2) continue;
+      std::uniform_int_distribution<std::size_t> pick(0, ball.size() - 1);
+      for (int k = 0; k < 20; ++k) {
+        const Eigen::Vector3d a = cloud.points[ball[pick(rng)]].cast<double>() - c;
+        const Eigen::Vector3d b = cloud.points[ball[pick(rng)]].cast<double>() - c;
+        const Eigen::Vector2d half(std::abs(axes.row(0).dot(a)), std::abs(axes.row(1).dot(b)));
+        ExpectOverBox(window, cloud, c, 0.19, axes, half);
+        on_sides += 2;
+      }
+    }
+    EXPECT_GT(on_sides, 1000u) << offset;
+  }
+}
+
+TEST(NeighborhoodIndex, RadiusOverBoxRejectsBadArguments) {
+  std::mt19937_64 rng(2);
+  const NeighborhoodIndex index(RandomCloud(50, 0.0, rng));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const Eigen::Matrix<double, 2, 3> axes = Eigen::Matrix<double, 2, 3>::Identity();
+  const Eigen::Vector2d half(0.1, 0.05);
+  std::vector<std::size_t> ball;
+  std::vector<std::size_t> over;
+  const Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  EXPECT_NO_THROW(index.RadiusOverBox(c, 0.1, axes, half, &ball, &over));
+  EXPECT_THROW(index.RadiusOverBox(c, 0.1, axes, half, nullptr, &over), std::invalid_argument);
+  EXPECT_THROW(index.RadiusOverBox(c, 0.1, axes, half, &ball, nullptr), std::invalid_argument);
+  EXPECT_THROW(index.RadiusOverBox(c, 0.1, axes, half, &ball, &ball), std::invalid_argument);
+  EXPECT_THROW(index.RadiusOverBox(Eigen::Vector3d(nan, 0, 0), 0.1, axes, half, &ball, &over),
+               std::invalid_argument);
+  EXPECT_THROW(index.RadiusOverBox(c, -0.1, axes, half, &ball, &over), std::invalid_argument);
+  Eigen::Matrix<double, 2, 3> long_axis = axes;
+  long_axis(1, 2) = 0.01;  // row norm above 1 + 1e-6
+  EXPECT_THROW(index.RadiusOverBox(c, 0.1, long_axis, half, &ball, &over), std::invalid_argument);
+  Eigen::Matrix<double, 2, 3> nan_axis = axes;
+  nan_axis(0, 1) = nan;
+  EXPECT_THROW(index.RadiusOverBox(c, 0.1, nan_axis, half, &ball, &over), std::invalid_argument);
+  EXPECT_THROW(index.RadiusOverBox(c, 0.1, axes, Eigen::Vector2d(-0.1, 0.1), &ball, &over),
+               std::invalid_argument);
+  EXPECT_THROW(index.RadiusOverBox(c, 0.1, axes, Eigen::Vector2d(0.1, nan), &ball, &over),
+               std::invalid_argument);
+  try {
+    index.RadiusOverBox(c, 0.1, long_axis, half, &ball, &over);
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("axes_W.row(1)"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -30,6 +30,11 @@ struct PositiveResidual {
   bool risky = false;
 };
 
+/// The half sides (m) of the box about the sole frame's origin, along its x and y axes, that
+/// holds `foot`'s footprint: a rectangle's own, else the footprint radius. Only the points over
+/// it count in the residual (NeighborhoodIndex::RadiusOverBox finds them with the ball).
+Eigen::Vector2d FootprintHalfBox(const Foot& foot);
+
 /// The positive residual of `foot` placed at X_WS (sole frame S in the world W) against
 /// `cloud_W` (world, m). A point's height is z_S - foot.SoleHeight(x_S, y_S), its height
 /// above the sole's lower surface; non-finite points are skipped.

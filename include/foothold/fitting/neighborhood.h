@@ -61,6 +61,21 @@ class NeighborhoodIndex {
   void Radius(const Eigen::Vector3d& center_W, double radius_m,
               std::vector<std::size_t>* indices) const;
 
+  /// The neighborhood and the part of it that may lie over a box across it, in one search (what
+  /// a sole's positive residual reads: ComputePositiveResidual over `over_box` equals it over
+  /// `indices`). `indices` (cleared first) gets N(center_W, radius_m) as Radius gives it;
+  /// `over_box` (cleared first) a subsequence of it that holds every point p with
+  ///     |axes_W.row(k) . (p - center_W)| <= half_m(k),  k = 0, 1,
+  /// computed in double, and possibly points outside that slab by at most
+  /// 1e-6 (|center_W|_1 + radius_m) (m): the image window tests the box in float with that
+  /// margin, proven from float rounding in src/fitting/pinhole_window.cpp.
+  /// @throws std::invalid_argument as Radius does, if a pointer is null or both are the same
+  ///     vector, unless each row of axes_W is finite with norm <= 1 + 1e-6 and half_m is finite
+  ///     and >= 0 (m).
+  void RadiusOverBox(const Eigen::Vector3d& center_W, double radius_m,
+                     const Eigen::Matrix<double, 2, 3>& axes_W, const Eigen::Vector2d& half_m,
+                     std::vector<std::size_t>* indices, std::vector<std::size_t>* over_box) const;
+
   /// The method in use: kKdTree or kImageWindow (never kAuto).
   NeighborhoodSearch method() const;
   /// The number of valid points (searchable).
