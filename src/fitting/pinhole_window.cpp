@@ -363,16 +363,11 @@ void PinholeWindow::Scan(const Eigen::Vector3d& center, double radius_m, const F
     constexpr int kChunk = 256;
     std::array<std::size_t, kChunk> hits;
     std::array<std::int32_t, kChunk> verdict;
-    // With a box: 1 when the float coordinates along its axes are within its widened sides.
+    // With a box: FloatBox::Holds of each pixel, and a copy of the box on the stack for the
+    // vectorized loop.
     std::array<std::int32_t, kChunk> in_box{};
     std::array<std::size_t, kChunk> box_hits;
-    float a00 = 0.0f, a01 = 0.0f, a02 = 0.0f, a10 = 0.0f, a11 = 0.0f, a12 = 0.0f;
-    float half_x = 0.0f, half_y = 0.0f;
-    if constexpr (kOverBox) {
-      a00 = box->axes(0, 0), a01 = box->axes(0, 1), a02 = box->axes(0, 2);
-      a10 = box->axes(1, 0), a11 = box->axes(1, 1), a12 = box->axes(1, 2);
-      half_x = box->half_x, half_y = box->half_y;
-    }
+    const FloatBox local_box = kOverBox ? *box : FloatBox{};
     // The window's pixels bound its hits: one allocation instead of a vector grown (and copied)
     // a dozen times for a few thousand neighbors.
     if (r0 <= r1 && c0 <= c1) {
@@ -400,12 +395,7 @@ void PinholeWindow::Scan(const Eigen::Vector3d& center, double radius_m, const F
           // 2: surely within, 1: undecided, 0: surely not (and NaN: an invalid pixel).
           verdict[k] = static_cast<std::int32_t>(d2 <= band.inside) +
                        static_cast<std::int32_t>(d2 <= band.outside);
-          if constexpr (kOverBox) {
-            const float bx = a00 * dx + a01 * dy + a02 * dz;
-            const float by = a10 * dx + a11 * dy + a12 * dz;
-            in_box[k] = static_cast<std::int32_t>(std::abs(bx) <= half_x) &
-                        static_cast<std::int32_t>(std::abs(by) <= half_y);
-          }
+          if constexpr (kOverBox) in_box[k] = local_box.Holds(dx, dy, dz);
         }
         std::size_t count = 0;
         std::size_t box_count = 0;
@@ -437,12 +427,9 @@ void PinholeWindow::Scan(const Eigen::Vector3d& center, double radius_m, const F
       out->push_back(exceptions_[k]);
       if constexpr (kOverBox) {
         // The same float test as the scan's (so the same margin holds).
-        const float dx = p.x() - static_cast<float>(center.x());
-        const float dy = p.y() - static_cast<float>(center.y());
-        const float dz = p.z() - static_cast<float>(center.z());
-        const float bx = box->axes(0, 0) * dx + box->axes(0, 1) * dy + box->axes(0, 2) * dz;
-        const float by = box->axes(1, 0) * dx + box->axes(1, 1) * dy + box->axes(1, 2) * dz;
-        if (std::abs(bx) <= box->half_x && std::abs(by) <= box->half_y) {
+        if (box->Holds(p.x() - static_cast<float>(center.x()),
+                       p.y() - static_cast<float>(center.y()),
+                       p.z() - static_cast<float>(center.z())) != 0) {
           over_box->push_back(exceptions_[k]);
         }
       }

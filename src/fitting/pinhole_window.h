@@ -29,7 +29,9 @@
 // tree (internal::WithinRadius).
 #pragma once
 
+#include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -78,6 +80,13 @@ class PinholeWindow {
     Eigen::Matrix<float, 2, 3> axes;
     float half_x = 0.0f;
     float half_y = 0.0f;
+    // 1 when the float offset (dx, dy, dz) from the centre lies over the widened box, else 0.
+    std::int32_t Holds(float dx, float dy, float dz) const {
+      const float bx = axes(0, 0) * dx + axes(0, 1) * dy + axes(0, 2) * dz;
+      const float by = axes(1, 0) * dx + axes(1, 1) * dy + axes(1, 2) * dz;
+      return static_cast<std::int32_t>(std::abs(bx) <= half_x) &
+             static_cast<std::int32_t>(std::abs(by) <= half_y);
+    }
   };
   // Both searches: over_box and box are null for Radius.
   template <bool kOverBox>

@@ -141,6 +141,16 @@ TEST(NeighborhoodIndex, ImageWindowMatchesBruteForceNearAndBehindTheCamera) {
   }
 }
 
+// A camera-frame cloud moved by (offset, -offset / 2, 0) m with its viewpoint, where float's
+// spacing grows with the distance from the origin.
+PointCloud MovedFromTheOrigin(const PointCloud& camera, double offset) {
+  PointCloud cloud = test::TransformCloud(camera, Eigen::Matrix3d::Identity(),
+                                          Eigen::Vector3d(offset, -0.5 * offset, 0.0));
+  cloud.has_viewpoint = offset > 0.0;
+  cloud.sensor_origin = Eigen::Vector3d(offset, -0.5 * offset, 0.0);
+  return cloud;
+}
+
 // The window decides most pixels in float and only the undecided band in double
 // (PinholeWindow::MakeFloatBand): spheres through a cloud point, a hair larger and smaller, must
 // still split the pixels exactly as the double predicate does, near the origin and far from it
@@ -149,10 +159,7 @@ TEST(NeighborhoodIndex, ImageWindowDecidesTheSphereEdgeAsTheDoublePredicate) {
   std::mt19937_64 rng(21);
   const PointCloud camera = SimulatedCloud(6);
   for (const double offset : {0.0, 1e3, 2e4}) {
-    PointCloud cloud = test::TransformCloud(camera, Eigen::Matrix3d::Identity(),
-                                            Eigen::Vector3d(offset, -0.5 * offset, 0.0));
-    cloud.has_viewpoint = offset > 0.0;
-    cloud.sensor_origin = Eigen::Vector3d(offset, -0.5 * offset, 0.0);
+    const PointCloud cloud = MovedFromTheOrigin(camera, offset);
     const NeighborhoodIndex window(cloud);
     ASSERT_EQ(window.method(), NeighborhoodSearch::kImageWindow) << offset;
     std::uniform_int_distribution<std::size_t> pick(0, cloud.points.size() - 1);
@@ -364,10 +371,7 @@ TEST(NeighborhoodIndex, RadiusOverBoxKeepsPointsOnTheBoxSides) {
   std::mt19937_64 rng(41);
   const PointCloud camera = SimulatedCloud(9);
   for (const double offset : {0.0, 1e3, 2e4}) {
-    PointCloud cloud = test::TransformCloud(camera, Eigen::Matrix3d::Identity(),
-                                            Eigen::Vector3d(offset, -0.5 * offset, 0.0));
-    cloud.has_viewpoint = offset > 0.0;
-    cloud.sensor_origin = Eigen::Vector3d(offset, -0.5 * offset, 0.0);
+    const PointCloud cloud = MovedFromTheOrigin(camera, offset);
     const NeighborhoodIndex window(cloud);
     ASSERT_EQ(window.method(), NeighborhoodSearch::kImageWindow) << offset;
     std::size_t on_sides = 0;
