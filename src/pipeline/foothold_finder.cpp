@@ -253,8 +253,8 @@ SeedResult FootholdFinder::Fit(const Eigen::Vector3d& seed_W) const {
   return seed;
 }
 
-void FootholdFinder::Analyze(SeedResult* seed,
-                             const std::optional<Eigen::Vector3d>& heading_W) const {
+bool FootholdFinder::PlaceContact(SeedResult* seed,
+                                  const std::optional<Eigen::Vector3d>& heading_W) const {
   RequireValue(seed != nullptr, "seed", "null", "must point to a SeedResult");
   if (heading_W.has_value()) {
     RequireValue(heading_W->allFinite(), "heading_W", heading_W->transpose(), "must be finite");
@@ -262,31 +262,42 @@ void FootholdFinder::Analyze(SeedResult* seed,
   const PatchFit& fit = seed->fit.fit;
   if (!fit.patch.has_value()) {
     seed->outcome = SeedOutcome::kNoPatch;
-    return;
+    return false;
   }
   if (!fit.accepted()) {
     seed->outcome = SeedOutcome::kRejected;
-    return;
+    return false;
   }
   const Patch& patch = *fit.patch;
   const Eigen::Vector3d normal_W = patch.pose().R() * Eigen::Vector3d::UnitZ();
   seed->slope_rad = std::acos(std::clamp(normal_W.dot(up_.up_W), -1.0, 1.0));
   if (seed->slope_rad > options_.max_slope_deg * M_PI / 180.0) {
     seed->outcome = SeedOutcome::kTooSteep;
-    return;
+    return false;
   }
   ContactQuery query;
   query.heading_W = heading_W.has_value() ? heading_W : options_.heading_W;
   query.contact_tolerance_m = options_.contact_tolerance_m;
-  query.residual_threshold_m =
-      std::max(options_.residual_threshold_m, options_.risk_sigmas * seed->noise_sigma_m);
-  ContactAnalysis analysis = AnalyzeContact(patch, foot_, query);
-  if (!analysis.contact.has_value()) {
+  query.residual_threshold_m = ResidualThreshold(*seed);
+  seed->contact = AnalyzeContact(patch, foot_, query);
+  if (!seed->contact->contact.has_value()) {
     seed->outcome = SeedOutcome::kNoContact;
-    seed->contact = std::move(analysis);
-    return;
+    return false;
   }
-  Contact& contact = *analysis.contact;
+  return true;
+}
+
+double FootholdFinder::ResidualThreshold(const SeedResult& seed) const {
+  return std::max(options_.residual_threshold_m, options_.risk_sigmas * seed.noise_sigma_m);
+}
+
+void FootholdFinder::CheckContact(SeedResult* seed) const {
+  RequireValue(seed != nullptr, "seed", "null", "must point to a SeedResult");
+  RequireValue(seed->fit.fit.patch.has_value() && seed->contact.has_value() &&
+                   seed->contact->contact.has_value(),
+               "seed", "without a placed contact", "must hold the contact PlaceContact placed");
+  const PatchFit& fit = seed->fit.fit;
+  Contact& contact = *seed->contact->contact;
   // The positive residual against the cloud points near the sole (pipeline_options_.h): over
   // the ball's points that may lie over the footprint, the same residual as over the whole ball.
   std::vector<std::size_t> near;
@@ -294,7 +305,7 @@ void FootholdFinder::Analyze(SeedResult* seed,
   index_.RadiusOverBox(contact.X_WS.t(), reach_ball_m_, contact.X_WS.R().leftCols<2>().transpose(),
                        FootprintHalfBox(foot_), &near, &over_sole);
   contact.residual = ComputePositiveResidual(foot_, contact.X_WS, cloud_.points, over_sole,
-                                             query.residual_threshold_m);
+                                             ResidualThreshold(*seed));
   // The footprint cells follow the sampling as the coverage cells do: the finest grid whose
   // cells are at least the stripe spacing on the sole, so that the stripes of a far depth image
   // are not unseen ground.
@@ -322,7 +333,11 @@ void FootholdFinder::Analyze(SeedResult* seed,
                               seed->slope_rad, options_.max_slope_deg * M_PI / 180.0,
                               fit.rms_distance_m, options_.fit.max_residual_m, options_.score);
   seed->outcome = SeedOutcome::kFoothold;
-  seed->contact = std::move(analysis);
+}
+
+void FootholdFinder::Analyze(SeedResult* seed,
+                             const std::optional<Eigen::Vector3d>& heading_W) const {
+  if (PlaceContact(seed, heading_W)) CheckContact(seed);
 }
 
 SeedResult FootholdFinder::At(const Eigen::Vector3d& seed_W,

@@ -63,6 +63,19 @@ class FootholdFinder {
   /// @throws std::invalid_argument if seed is null or heading_W is not finite.
   void Analyze(SeedResult* seed, const std::optional<Eigen::Vector3d>& heading_W) const;
 
+  /// Analyze in its two parts, for a caller that can turn a contact down by its pose alone
+  /// before the costly checks (the planner's step limits). PlaceContact sets the slope and the
+  /// contact at the valid yaw nearest heading_W and returns true, or sets the final outcome
+  /// (kNoPatch, kRejected, kTooSteep, kNoContact) and returns false. After a true, the contact's
+  /// pose is final and its `stable` can only turn false, and the outcome is not yet final:
+  /// CheckContact adds the positive residual, the footprint check, the stability tests, the
+  /// score and the outcome kFoothold. Analyze(seed, h) is PlaceContact(seed, h), then
+  /// CheckContact(seed) when it returned true.
+  /// @throws std::invalid_argument as Analyze; CheckContact also unless the seed holds a
+  ///     contact (a PlaceContact that returned true).
+  bool PlaceContact(SeedResult* seed, const std::optional<Eigen::Vector3d>& heading_W) const;
+  void CheckContact(SeedResult* seed) const;
+
   /// Analyze(Fit(seed_W), heading_W).
   SeedResult At(const Eigen::Vector3d& seed_W,
                 const std::optional<Eigen::Vector3d>& heading_W) const;
@@ -75,6 +88,10 @@ class FootholdFinder {
 
  private:
   struct FootprintGrids;
+
+  // The positive residual's risk threshold at a seed (m): the options' floor or risk_sigmas of
+  // the seed's noise, whichever is larger.
+  double ResidualThreshold(const SeedResult& seed) const;
 
   const PointCloud& cloud_;
   const Foot& foot_;
