@@ -1,7 +1,5 @@
 #include "plan/height_grid.h"
 
-#include <algorithm>
-#include <cmath>
 #include <limits>
 
 #include "foothold/common/error.h"
@@ -25,22 +23,71 @@ HeightGrid::HeightGrid(const GroundFrame& ground, std::span<const Eigen::Vector3
     : cell_m_(cell_m) {
   RequireValue(std::isfinite(cell_m) && cell_m > 0.0, "cell_m", cell_m,
                "must be a finite length > 0 (m)");
-  for (std::size_t i = 0; i < points_W.size(); ++i) {
-    const Eigen::Vector3d p = points_W[i].cast<double>();
-    if (!p.allFinite()) continue;
-    const Eigen::Vector2d g = ground.Ground(p);
-    cells_[Key(Coord(g.x()), Coord(g.y()))].push_back(
-        {static_cast<float>(ground.Height(p)), static_cast<std::uint32_t>(i), g.cast<float>()});
+  // Three passes over the points, recomputing their ground coordinates rather than keeping
+  // them: the bounding box of their cells, each point's slot and the slots' counts, then each
+  // entry written once into its place (a counting sort). Memory first touched costs more than
+  // the arithmetic (the grid is built afresh for each frame), so the passes keep 4 bytes a
+  // point besides the entries.
+  // A point's cell is that of the float ground point its entry keeps (the one the queries
+  // test), so that a query visiting the cells of a square visits every entry inside it.
+  const auto entry_of = [&](std::size_t k) {
+    const Eigen::Vector3d p = points_W[k].cast<double>();
+    return Entry{static_cast<float>(ground.Height(p)), static_cast<std::uint32_t>(k),
+                 ground.Ground(p).cast<float>()};
+  };
+  const auto cell_of = [&](std::size_t k) {
+    const Eigen::Vector2d g = entry_of(k).g.cast<double>();
+    return std::array<std::int64_t, 2>{Coord(g.x()), Coord(g.y())};
+  };
+  constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+  std::int64_t n = 0;
+  std::int64_t i_lo = std::numeric_limits<std::int64_t>::max(), i_hi = -i_lo;
+  std::int64_t j_lo = i_lo, j_hi = -i_lo;
+  for (std::size_t k = 0; k < points_W.size(); ++k) {
+    if (!points_W[k].allFinite()) continue;
+    const std::array<std::int64_t, 2> c = cell_of(k);
+    i_lo = std::min(i_lo, c[0]);
+    i_hi = std::max(i_hi, c[0]);
+    j_lo = std::min(j_lo, c[1]);
+    j_hi = std::max(j_hi, c[1]);
+    ++n;
   }
-  for (auto& [key, entries] : cells_) {
-    std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
-      return a.height != b.height ? a.height > b.height : a.index < b.index;
-    });
+  std::vector<std::uint32_t> slot(points_W.size(), kNone);
+  std::size_t slots = 0;
+  // ni * nj <= kDenseCellsPerPoint n + 1024, tested without the product (which may overflow).
+  if (n > 0 && (i_hi - i_lo + 1) <= (kDenseCellsPerPoint * n + 1024) / (j_hi - j_lo + 1)) {
+    i0_ = i_lo;
+    j0_ = j_lo;
+    ni_ = i_hi - i_lo + 1;
+    nj_ = j_hi - j_lo + 1;
+    slots = static_cast<std::size_t>(ni_ * nj_);
+    for (std::size_t k = 0; k < points_W.size(); ++k) {
+      if (!points_W[k].allFinite()) continue;
+      const std::array<std::int64_t, 2> c = cell_of(k);
+      slot[k] = static_cast<std::uint32_t>((c[0] - i0_) * nj_ + (c[1] - j0_));
+    }
+  } else if (n > 0) {
+    dense_ = false;
+    for (std::size_t k = 0; k < points_W.size(); ++k) {
+      if (!points_W[k].allFinite()) continue;
+      const std::array<std::int64_t, 2> c = cell_of(k);
+      slot[k] = sparse_.emplace(Key(c[0], c[1]), static_cast<std::uint32_t>(sparse_.size()))
+                    .first->second;
+    }
+    slots = sparse_.size();
   }
-}
-
-std::int64_t HeightGrid::Coord(double c) const {
-  return static_cast<std::int64_t>(std::clamp(std::floor(c / cell_m_), -2.0e9, 2.0e9));
+  begin_.assign(slots + 1, 0);
+  for (const std::uint32_t s : slot) {
+    if (s != kNone) ++begin_[s + 1];
+  }
+  for (std::size_t s = 0; s < slots; ++s) begin_[s + 1] += begin_[s];
+  entries_.resize(static_cast<std::size_t>(n));
+  std::vector<std::uint32_t> next(begin_.begin(), begin_.end() - 1);
+  for (std::size_t k = 0; k < points_W.size(); ++k) {
+    if (slot[k] == kNone) continue;
+    entries_[next[slot[k]]++] = entry_of(k);
+  }
+  sorted_.assign(slots, 0);
 }
 
 std::optional<std::size_t> HeightGrid::HighestIn(const Eigen::Vector2d& g_G, double radius_m,
@@ -50,9 +97,7 @@ std::optional<std::size_t> HeightGrid::HighestIn(const Eigen::Vector2d& g_G, dou
   const double r2 = radius_m * radius_m;
   for (std::int64_t i = Coord(g_G.x() - radius_m); i <= Coord(g_G.x() + radius_m); ++i) {
     for (std::int64_t j = Coord(g_G.y() - radius_m); j <= Coord(g_G.y() + radius_m); ++j) {
-      const auto it = cells_.find(Key(i, j));
-      if (it == cells_.end()) continue;
-      for (const Entry& e : it->second) {
+      for (const Entry& e : Cell(i, j)) {
         if (e.height < lo_m) break;  // sorted highest first
         if (e.height > hi_m || (e.g.cast<double>() - g_G).squaredNorm() > r2) continue;
         if (e.height > best_height || (e.height == best_height && e.index < *best)) {
@@ -71,12 +116,20 @@ double HeightGrid::MaxAlong(const Eigen::Vector2d& a_G, const Eigen::Vector2d& b
   const Eigen::Vector2d lo = a_G.cwiseMin(b_G).array() - half_width_m;
   const Eigen::Vector2d hi = a_G.cwiseMax(b_G).array() + half_width_m;
   const double w2 = half_width_m * half_width_m;
+  // A cell none of whose points can lie in the corridor: its centre farther from the segment
+  // than the half width plus the cell's half diagonal (with a margin for the float ground
+  // coordinates the entries keep).
+  const double skip = half_width_m + cell_m_ * (0.5 * M_SQRT2 + 1e-6) +
+                      1e-6 * (lo.cwiseAbs().sum() + hi.cwiseAbs().sum());
   double best = -std::numeric_limits<double>::infinity();
   for (std::int64_t i = Coord(lo.x()); i <= Coord(hi.x()); ++i) {
     for (std::int64_t j = Coord(lo.y()); j <= Coord(hi.y()); ++j) {
-      const auto it = cells_.find(Key(i, j));
-      if (it == cells_.end()) continue;
-      for (const Entry& e : it->second) {
+      const std::span<const Entry> cell = Cell(i, j);
+      if (cell.empty() || cell.front().height <= best) continue;
+      const Eigen::Vector2d centre((static_cast<double>(i) + 0.5) * cell_m_,
+                                   (static_cast<double>(j) + 0.5) * cell_m_);
+      if (SegmentDistance2(centre, a_G, b_G) > skip * skip) continue;
+      for (const Entry& e : cell) {
         if (e.height <= best) break;
         if (SegmentDistance2(e.g.cast<double>(), a_G, b_G) <= w2) {
           best = e.height;

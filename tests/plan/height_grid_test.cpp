@@ -1,8 +1,14 @@
 #include "plan/height_grid.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <map>
 #include <random>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -16,45 +22,93 @@ double SegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
   return (a + t * ab - p).norm();
 }
 
-TEST(HeightGrid, MatchesBruteForceOnRandomPoints) {
+// Random points in [-1, 1]^2 (x 0.3 in z), and with `far` also a second cluster 5 km away, so
+// that the grid's bounding box is too large for its dense table and it keys cells by hash.
+std::vector<Eigen::Vector3f> RandomPoints(bool far, std::mt19937_64* rng) {
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  std::vector<Eigen::Vector3f> points;
+  for (int i = 0; i < 3000; ++i) points.emplace_back(u(*rng), u(*rng), 0.3f * u(*rng));
+  if (far) {
+    for (int i = 0; i < 300; ++i) points.emplace_back(5000 + u(*rng), u(*rng), 0.3f * u(*rng));
+  }
+  points.emplace_back(std::nanf(""), 0.0f, 0.0f);  // skipped
+  return points;
+}
+
+class HeightGridLayouts : public ::testing::TestWithParam<bool> {};
+
+TEST_P(HeightGridLayouts, MatchesBruteForceOnRandomPoints) {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<float> u(-1.0f, 1.0f);
   // A tilted up, so ground coordinates and heights are not the world's.
   const GroundFrame G(Eigen::Vector3d(0.2, -0.3, 1.0));
-  std::vector<Eigen::Vector3f> points;
-  for (int i = 0; i < 3000; ++i) points.emplace_back(u(rng), u(rng), 0.3f * u(rng));
-  points.emplace_back(std::nanf(""), 0.0f, 0.0f);  // skipped
+  const std::vector<Eigen::Vector3f> points = RandomPoints(GetParam(), &rng);
   const HeightGrid grid(G, points, 0.03);
+  // The entries' ground points and heights, as the grid keeps them (float).
+  const auto ground = [&](std::size_t i) {
+    return G.Ground(points[i].cast<double>()).cast<float>().cast<double>().eval();
+  };
+  const auto height = [&](std::size_t i) {
+    return static_cast<double>(static_cast<float>(G.Height(points[i].cast<double>())));
+  };
   for (int q = 0; q < 200; ++q) {
     const Eigen::Vector2d g(u(rng), u(rng));
     const double radius = 0.02 + 0.1 * std::abs(u(rng));
     const double lo = 0.2 * u(rng), hi = lo + 0.2 * std::abs(u(rng));
     std::optional<std::size_t> best;
     for (std::size_t i = 0; i + 1 < points.size(); ++i) {
-      const Eigen::Vector3d p = points[i].cast<double>();
-      const double h = static_cast<float>(G.Height(p));
-      if ((G.Ground(p).cast<float>().cast<double>() - g).norm() > radius || h < lo || h > hi) {
-        continue;
-      }
-      if (!best || h > static_cast<float>(G.Height(points[*best].cast<double>()))) best = i;
+      const double h = height(i);
+      if ((ground(i) - g).norm() > radius || h < lo || h > hi) continue;
+      if (!best || h > height(*best)) best = i;
     }
     const std::optional<std::size_t> got = grid.HighestIn(g, radius, lo, hi);
     ASSERT_EQ(got.has_value(), best.has_value()) << "query " << q;
     if (got) {
-      EXPECT_FLOAT_EQ(static_cast<float>(G.Height(points[*got].cast<double>())),
-                      static_cast<float>(G.Height(points[*best].cast<double>())));
+      EXPECT_EQ(height(*got), height(*best));
     }
     const Eigen::Vector2d b(u(rng), u(rng));
     const double half = 0.05 * std::abs(u(rng)) + 0.01;
     double top = -std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i + 1 < points.size(); ++i) {
-      const Eigen::Vector3d p = points[i].cast<double>();
-      if (SegmentDistance(G.Ground(p).cast<float>().cast<double>(), g, b) <= half) {
-        top = std::max(top, static_cast<double>(static_cast<float>(G.Height(p))));
-      }
+      if (SegmentDistance(ground(i), g, b) <= half) top = std::max(top, height(i));
     }
     EXPECT_EQ(grid.MaxAlong(g, b, half), top) << "query " << q;
+    // Each cell's highest point within the radius: the cells of the entries' ground points.
+    std::map<std::pair<std::int64_t, std::int64_t>, std::size_t> tops;
+    for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+      if ((ground(i) - g).norm() > radius) continue;
+      const auto cell = std::make_pair(static_cast<std::int64_t>(std::floor(ground(i).x() / 0.03)),
+                                       static_cast<std::int64_t>(std::floor(ground(i).y() / 0.03)));
+      const auto it = tops.find(cell);
+      if (it == tops.end() || height(i) > height(it->second)) tops[cell] = i;
+    }
+    std::vector<std::array<double, 3>> want, seen;
+    for (const auto& [cell, i] : tops) want.push_back({ground(i).x(), ground(i).y(), height(i)});
+    grid.ForEachCellTop(g, radius, [&](const Eigen::Vector2d& p, double h) {
+      seen.push_back({p.x(), p.y(), h});
+    });
+    std::sort(want.begin(), want.end());
+    std::sort(seen.begin(), seen.end());
+    EXPECT_EQ(seen, want) << "query " << q;
   }
+  // The far cluster is found too.
+  if (GetParam()) {
+    const Eigen::Vector3d p(5000, 0, 0);
+    EXPECT_TRUE(grid.HighestIn(G.Ground(p), 0.5, G.Height(p) - 1.0, G.Height(p) + 1.0));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(DenseAndHashed, HeightGridLayouts, ::testing::Bool());
+
+TEST(HeightGrid, AnEmptyCloudHoldsNothing) {
+  const GroundFrame G(Eigen::Vector3d::UnitZ());
+  const std::vector<Eigen::Vector3f> none{Eigen::Vector3f(std::nanf(""), 0.0f, 0.0f)};
+  const HeightGrid grid(G, none, 0.02);
+  EXPECT_FALSE(grid.HighestIn({0, 0}, 1.0, -1.0, 1.0).has_value());
+  EXPECT_EQ(grid.MaxAlong({0, 0}, {1, 1}, 0.1), -std::numeric_limits<double>::infinity());
+  int visits = 0;
+  grid.ForEachCellTop({0, 0}, 1.0, [&](const Eigen::Vector2d&, double) { ++visits; });
+  EXPECT_EQ(visits, 0);
 }
 
 TEST(HeightGrid, RejectsABadCell) {
