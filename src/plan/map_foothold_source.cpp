@@ -48,8 +48,8 @@ class MapFootholdSource final : public FootholdSource {
   const Foot& foot() const override { return foot_; }
 
   std::optional<StepFoothold> Find(const Eigen::Vector2d& g_G, double height_lo_m,
-                                   double height_hi_m,
-                                   const Eigen::Vector3d& heading_W) const override {
+                                   double height_hi_m, const Eigen::Vector3d& heading_W,
+                                   const SolePoseFilter& accept) const override {
     const double step = options_.yaw_resolution_deg * M_PI / 180.0;
     const long yaw_bin = std::lround(ground_.Yaw(heading_W) / step);
     const Eigen::Vector3d p_W = ground_.Point(g_G, 0.0);
@@ -70,6 +70,7 @@ class MapFootholdSource final : public FootholdSource {
         best = f;
       }
     }
+    if (best.has_value() && accept && !accept(best->X_WS)) return std::nullopt;
     return best;
   }
 

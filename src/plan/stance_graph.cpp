@@ -124,9 +124,9 @@ int StanceGraph::Intern(const StepFoothold& f) {
 }
 
 std::optional<int> StanceGraph::Query(const Eigen::Vector2d& g_G, double lo, double hi, double yaw,
-                                      PlanStats* stats) {
+                                      PlanStats* stats, const SolePoseFilter& accept) {
   const auto start = std::chrono::steady_clock::now();
-  const std::optional<StepFoothold> f = source_.Find(g_G, lo, hi, ground().Heading(yaw));
+  const std::optional<StepFoothold> f = source_.Find(g_G, lo, hi, ground().Heading(yaw), accept);
   ++stats->source_queries;
   stats->source_s +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -282,50 +282,63 @@ bool StanceGraph::SwingClear(int from, int to) {
   return clear;
 }
 
-void StanceGraph::Successors(const Stance& s, std::vector<Edge>* edges, PlanStats* stats) {
-  edges->clear();
-  const std::size_t st = static_cast<std::size_t>(s.stance);
-  const std::size_t sw = static_cast<std::size_t>(s.swing);
+const std::vector<int>& StanceGraph::Targets(int stance, FootSide stance_side, PlanStats* stats) {
+  const std::int64_t key =
+      2 * static_cast<std::int64_t>(stance) + (stance_side == FootSide::kRight ? 1 : 0);
+  const auto found = targets_.find(key);
+  if (found != targets_.end()) return found->second;
+  const std::size_t st = static_cast<std::size_t>(stance);
   const double psi = yaw_[st];
   const Eigen::Vector2d fwd(std::cos(psi), std::sin(psi));
   // y toward the swinging foot's side: left of the stance heading when the right foot stands.
-  const double side = s.stance_side == FootSide::kRight ? 1.0 : -1.0;
+  const double side = stance_side == FootSide::kRight ? 1.0 : -1.0;
   const Eigen::Vector2d lat = side * Eigen::Vector2d(-std::sin(psi), std::cos(psi));
   const double lo = height_[st] - robot_.max_step_down_m;
   const double hi = height_[st] + robot_.max_step_up_m;
   const double max_dyaw = robot_.max_yaw_change_deg * M_PI / 180.0;
+  // The step limits on a foothold's ground point, height and yaw (tested on the pose before
+  // the source's costly checks, and on the foothold a step is taken to).
+  const auto within_limits = [&](const Eigen::Vector2d& g, double h, double yaw) {
+    const Eigen::Vector2d d = g - g_[st];
+    const double dx = d.dot(fwd), dy = d.dot(lat), dz = h - height_[st];
+    const double dyaw = SignedAngle(yaw - psi);
+    return dx >= -robot_.max_backward_m - kLimitSlack && dx <= robot_.max_forward_m + kLimitSlack &&
+           dy >= robot_.min_width_m - kLimitSlack && dy <= robot_.max_width_m + kLimitSlack &&
+           dz >= -robot_.max_step_down_m - kLimitSlack &&
+           dz <= robot_.max_step_up_m + kLimitSlack && std::abs(dyaw) <= max_dyaw + kLimitSlack;
+  };
+  const SolePoseFilter accept = [&](const Pose& X_WS) {
+    return within_limits(ground().Ground(X_WS.t()), ground().Height(X_WS.t()),
+                         ground().Yaw(X_WS.R().col(0)));
+  };
+  std::vector<int> targets;
+  for (const Action& a : actions_) {
+    const std::optional<int> id =
+        Query(g_[st] + a.dx * fwd + a.dy * lat, lo, hi, psi + a.dyaw, stats, accept);
+    if (!id.has_value() || *id == stance) continue;
+    const std::size_t f = static_cast<std::size_t>(*id);
+    if (!within_limits(g_[f], height_[f], yaw_[f])) continue;
+    if (ConvexPolygonGap(outline_[f], outline_[st]) < robot_.min_sole_gap_m) continue;
+    if (std::find(targets.begin(), targets.end(), *id) == targets.end()) targets.push_back(*id);
+  }
+  return targets_.emplace(key, std::move(targets)).first->second;
+}
+
+void StanceGraph::Successors(const Stance& s, std::vector<Edge>* edges, PlanStats* stats) {
+  edges->clear();
+  stats->steps_tried += actions_.size();
+  const std::size_t sw = static_cast<std::size_t>(s.swing);
   const StepCost& c = robot_.cost;
   const FootSide swing_side = s.stance_side == FootSide::kLeft ? FootSide::kRight : FootSide::kLeft;
-  for (const Action& a : actions_) {
-    ++stats->steps_tried;
-    const std::optional<int> id =
-        Query(g_[st] + a.dx * fwd + a.dy * lat, lo, hi, psi + a.dyaw, stats);
-    if (!id.has_value() || *id == s.stance) continue;
-    const std::size_t f = static_cast<std::size_t>(*id);
-    // The limits, on the foothold found.
-    const Eigen::Vector2d d = g_[f] - g_[st];
-    const double dx = d.dot(fwd), dy = d.dot(lat), dz = height_[f] - height_[st];
-    const double dyaw = SignedAngle(yaw_[f] - psi);
-    if (dx < -robot_.max_backward_m - kLimitSlack || dx > robot_.max_forward_m + kLimitSlack ||
-        dy < robot_.min_width_m - kLimitSlack || dy > robot_.max_width_m + kLimitSlack ||
-        dz < -robot_.max_step_down_m - kLimitSlack || dz > robot_.max_step_up_m + kLimitSlack ||
-        std::abs(dyaw) > max_dyaw + kLimitSlack) {
-      continue;
-    }
-    if (ConvexPolygonGap(outline_[f], outline_[st]) < robot_.min_sole_gap_m) continue;
-    if (!SwingClear(s.swing, *id)) continue;
+  // A foothold reached by several actions is one edge (its cost depends on the footholds alone).
+  for (const int id : Targets(s.stance, s.stance_side, stats)) {
+    if (!SwingClear(s.swing, id)) continue;
+    const std::size_t f = static_cast<std::size_t>(id);
     const double cost = c.distance_weight * (g_[f] - g_[sw]).norm() + c.step_cost +
                         c.height_weight * std::abs(height_[f] - height_[sw]) +
                         c.yaw_weight * std::abs(SignedAngle(yaw_[f] - yaw_[sw])) +
                         c.score_weight * (1.0 - std::clamp(footholds_[f].score, 0.0, 1.0));
-    const Stance to{*id, s.stance, swing_side};
-    const auto dup =
-        std::find_if(edges->begin(), edges->end(), [&](const Edge& e) { return e.to == to; });
-    if (dup == edges->end()) {
-      edges->push_back({to, cost});
-    } else {
-      dup->cost = std::min(dup->cost, cost);
-    }
+    edges->push_back({Stance{id, s.stance, swing_side}, cost});
   }
 }
 

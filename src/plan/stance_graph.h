@@ -68,8 +68,10 @@ class StanceGraph {
     double dx, dy, dyaw;
   };
   int Intern(const StepFoothold& f);
+  // The source's foothold near g_G (interned), or absent; `accept` as FootholdSource::Find's.
   std::optional<int> Query(const Eigen::Vector2d& g_G, double lo, double hi, double yaw,
-                           PlanStats* stats);
+                           PlanStats* stats, const SolePoseFilter& accept = {});
+  const std::vector<int>& Targets(int stance, FootSide stance_side, PlanStats* stats);
   bool SwingClear(int from, int to);
   bool ChainReachesGoal(const std::vector<Eigen::Vector3d>& all, const std::array<int, 2>& start);
 
@@ -84,7 +86,10 @@ class StanceGraph {
   std::vector<Eigen::Vector2d> g_;
   std::vector<std::vector<Eigen::Vector2d>> outline_;
   std::map<std::array<std::int64_t, 4>, int> ids_;  // a foothold's rounded pose -> its id
-  std::unordered_map<std::int64_t, std::optional<int>> queries_;
+  // Per stance foothold and side (id * 2 + side): the footholds the actions reach within the
+  // limits and the least sole gap, once each, in the actions' order (they depend on the stance
+  // foothold alone, so a foothold that stands in several stances is queried once).
+  std::unordered_map<std::int64_t, std::vector<int>> targets_;
   std::unordered_map<std::int64_t, bool> swings_;
   Eigen::Vector2d goal_G_;
   double reach_m_ = 0.0;

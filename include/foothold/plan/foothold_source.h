@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -37,6 +38,11 @@ struct StepFoothold {
   std::optional<std::size_t> map_index;
 };
 
+/// A test on a foothold's sole pose X_WS that a caller of FootholdSource::Find can give, so
+/// that a foothold it would turn down anyway (the planner's step limits) is not checked in
+/// full: an empty filter accepts every pose.
+using SolePoseFilter = std::function<bool(const Pose& X_WS)>;
+
 /// The footholds and terrain heights a plan may use.
 class FootholdSource {
  public:
@@ -47,10 +53,12 @@ class FootholdSource {
   virtual const Foot& foot() const = 0;
   /// The best stable foothold for a sole centred near the ground point g_G (m) whose height
   /// along up is in [height_lo_m, height_hi_m], its heading (the sole's x axis) the valid one
-  /// nearest heading_W. Absent: none.
+  /// nearest heading_W. Absent: none. With a filter, the same foothold where accept(its X_WS)
+  /// is true and absent where it is false (a source may test the pose before its costly checks,
+  /// so accept may also see poses of footholds that are not stable).
   virtual std::optional<StepFoothold> Find(const Eigen::Vector2d& g_G, double height_lo_m,
-                                           double height_hi_m,
-                                           const Eigen::Vector3d& heading_W) const = 0;
+                                           double height_hi_m, const Eigen::Vector3d& heading_W,
+                                           const SolePoseFilter& accept = {}) const = 0;
   /// The highest terrain known (height along up, m) within half_width_m of the ground segment
   /// [a_G, b_G]; -infinity where nothing is known.
   virtual double MaxHeightAlong(const Eigen::Vector2d& a_G, const Eigen::Vector2d& b_G,
@@ -92,9 +100,11 @@ std::unique_ptr<FootholdSource> MakeMapFootholdSource(const PatchMap& map, const
 /// Footholds fitted on demand: at the wanted point, the highest cloud point within the height
 /// window near the snapped point seeds FootholdFinder::At (the pipeline's fit, validation,
 /// contact at the wanted heading, positive residual, footprint check and score); a foothold
-/// must be stable. Terrain heights: the cloud's points on the terrain grid. `finder` is
-/// referenced: it must outlive the source. Fits and contacts are cached (the source is not
-/// safe to call from several threads at once).
+/// must be stable. A filter given to Find sees the contact's pose between
+/// FootholdFinder::PlaceContact and CheckContact, so a pose it turns down costs no positive
+/// residual or footprint check. Terrain heights: the cloud's points on the terrain grid. `finder`
+/// is referenced: it must outlive the source. Fits and contacts are cached (the source is not safe
+/// to call from several threads at once).
 /// @throws std::invalid_argument if options are invalid.
 std::unique_ptr<FootholdSource> MakeCloudFootholdSource(const FootholdFinder& finder,
                                                         const FootholdSourceOptions& options = {});
