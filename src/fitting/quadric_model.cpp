@@ -280,7 +280,7 @@ double QuadricProblem::Linearize(const LmVector& a, LmMatrix* H, LmVector* g) co
   return cost;
 }
 
-QuadricStatistics QuadricProblem::Statistics(const LmVector& a) const {
+QuadricStatistics QuadricProblem::Statistics(const LmVector& a, bool with_information) const {
   const QuadricVector b = Full(a);
   const Eigen::Vector3d K = b.head<3>();
   const Eigen::Matrix3d Rt = Exp(b.segment<3>(3)).transpose();
@@ -292,7 +292,7 @@ QuadricStatistics QuadricProblem::Statistics(const LmVector& a) const {
     const Eigen::Vector3d q = Rt * (p - c);
     const double f = K.dot(q.cwiseProduct(q)) - 2.0 * q.z();
     const Eigen::Vector3d g = 2.0 * K.cwiseProduct(q) - 2.0 * Eigen::Vector3d::UnitZ();
-    if (moments_ == nullptr) {
+    if (with_information && moments_ == nullptr) {
       j << q.cwiseProduct(q), g.cross(q), -g;
       internal::AddOuterLower(&H9, j, 1.0);
     }
@@ -305,6 +305,7 @@ QuadricStatistics QuadricProblem::Statistics(const LmVector& a) const {
     s.sum_squared_distances += gn2 > 0.0 ? f * f / gn2 : 0.0;
     ++s.count;
   }
+  if (!with_information) return s;
   if (moments_ != nullptr) {
     Vector9d unused;
     AccumulateMoments(b, &H9, &unused);

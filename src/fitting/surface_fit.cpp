@@ -195,10 +195,12 @@ QuadricProblem MakeProblem(const Setup& setup, const PreparedPoints& prep,
                         ctx.loss == RobustLoss::kNone ? 1.0 : ctx.scale_f, &moments);
 }
 
-// `known` (if given) holds the statistics of `sol` already computed.
+// `known` (if given) holds the statistics of `sol` already computed. A kAuto candidate only needs
+// its error to be ranked (`with_information` false: its stats.information stays empty; the one
+// chosen is refined, which evaluates it again in full).
 Candidate Evaluate(Solution sol, const PreparedPoints& prep, const QuadricMoments& moments,
                    const FitOptions& o, const LossContext& ctx,
-                   const QuadricStatistics* known = nullptr) {
+                   const QuadricStatistics* known = nullptr, bool with_information = true) {
   Candidate c;
   c.solution = std::move(sol);
   const Solution& s = c.solution;
@@ -207,7 +209,9 @@ Candidate Evaluate(Solution sol, const PreparedPoints& prep, const QuadricMoment
   c.decisions = Decide(s.setup.model, b, prep, o);
   c.surface = Finalize(s.setup.model, b, c.decisions, prep);
   if (!IsValidSurface(c.surface)) return c;
-  c.stats = known != nullptr ? *known : MakeProblem(s.setup, prep, moments, ctx).Statistics(s.a);
+  c.stats = known != nullptr
+                ? *known
+                : MakeProblem(s.setup, prep, moments, ctx).Statistics(s.a, with_information);
   const int dof = c.stats.count - static_cast<int>(s.a.size());
   c.error_m = dof > 0 ? std::sqrt(c.stats.sum_squared_distances / dof) : kNaN;
   c.valid = true;
@@ -225,20 +229,22 @@ struct Fitter {
   Solution SolveSetup(const Setup& setup, bool candidate = false) {
     return Solve(setup, prep.p_P, moments, o, &ctx, &iterations, candidate);
   }
-  Candidate Evaluated(Solution sol, const QuadricStatistics* known = nullptr) {
-    return Evaluate(std::move(sol), prep, moments, o, ctx, known);
+  Candidate Evaluated(Solution sol, const QuadricStatistics* known = nullptr,
+                      bool with_information = true) {
+    return Evaluate(std::move(sol), prep, moments, o, ctx, known, with_information);
   }
 
   Candidate Run(const Setup& setup, bool candidate = false) {
-    return Evaluated(SolveSetup(setup, candidate));
+    return Evaluated(SolveSetup(setup, candidate), nullptr, !candidate);
   }
 
-  // Continues a candidate's solve to the options' tolerances.
+  // Continues a candidate's solve to the options' tolerances (if that fails, the candidate as it
+  // was, evaluated in full).
   Candidate Refine(const Candidate& c) {
     Setup setup = c.solution.setup;
     setup.a0 = c.solution.a;
     Candidate refined = Run(setup);
-    return refined.valid ? refined : c;
+    return refined.valid ? refined : Evaluated(c.solution);
   }
 
   // The general paraboloid, classified and refit; `general_b` receives the general solution.

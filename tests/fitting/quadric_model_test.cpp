@@ -198,6 +198,14 @@ TEST(QuadricProblem, LinearizeMatchesTheReferenceJacobianForEveryLossAndEvaluati
           EXPECT_NEAR(s.sum_squared_influence, ref.ssr, 1e-12 * ref.ssr);
           EXPECT_DOUBLE_EQ(s.sum_influence_slope, 50.0);
         }
+        // Without the information matrix: the same sums, bit for bit, and no matrix.
+        const QuadricStatistics sums = problem.Statistics(a, false);
+        EXPECT_EQ(sums.information.size(), 0);
+        EXPECT_EQ(sums.sum_squared_residuals, s.sum_squared_residuals);
+        EXPECT_EQ(sums.sum_squared_influence, s.sum_squared_influence);
+        EXPECT_EQ(sums.sum_influence_slope, s.sum_influence_slope);
+        EXPECT_EQ(sums.sum_squared_distances, s.sum_squared_distances);
+        EXPECT_EQ(sums.count, s.count);
       }
     }
   }

@@ -116,7 +116,9 @@ class QuadricProblem {
 
   /// F(a), H = sum_i w_i J_i^T J_i and g = sum_i w_i f_i J_i^T, w_i = rho'(f_i^2).
   double Linearize(const LmVector& a, LmMatrix* H, LmVector* g) const;
-  QuadricStatistics Statistics(const LmVector& a) const;
+  /// The statistics at a; without `with_information`, `information` is left empty (0 x 0) and
+  /// the rest is the same (model comparison needs only the sums).
+  QuadricStatistics Statistics(const LmVector& a, bool with_information = true) const;
 
  private:
   // The tangent-coordinate system: returns F, fills H9, g9.
