@@ -8,10 +8,11 @@
 //    plan's cost from a bare frame.
 // Walks: "across" from (0.55, -0.25) to (2.2, -0.1) (1.66 m) and "beyond" to (2.4, -0.5)
 // (1.87 m), the longest the scene's seen ground allows. Counters: expansions, steps tried, the
-// steps of the plan, the plan's length (m), and the share of the time in the source (finding
-// footholds: map lookups and contact analyses, or fits and contacts). The peer in the same run:
-// peer_ms is RunPipeline at its defaults (300 seeds) on the same frame, and per_frame the plan's
-// time in such frames.
+// steps of the plan, the source's Find calls (queries), and the share of the time in the source
+// (finding footholds: map lookups and contact analyses, or fits and contacts); plan_ms is the
+// plan's own time, the Time column adds making the source (its terrain grid). The peer in the same
+// run: peer_ms is RunPipeline at its defaults (300 seeds) on the same frame, and per_frame the
+// plan's time in such frames.
 //
 //   ./build/benchmarks/plan_benchmark
 //
@@ -77,6 +78,7 @@ void Report(benchmark::State& state, const PlanResult& plan, double total_s, dou
             std::size_t runs) {
   state.counters["expansions"] = static_cast<double>(plan.stats.expansions);
   state.counters["steps_tried"] = static_cast<double>(plan.stats.steps_tried);
+  state.counters["queries"] = static_cast<double>(plan.stats.source_queries);
   state.counters["steps"] = static_cast<double>(plan.steps.size() - 2);
   state.counters["found"] = plan.status == PlanStatus::kFound;
   state.counters["source_share"] = total_s > 0 ? source_s / total_s : 0.0;
