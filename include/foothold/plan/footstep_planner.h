@@ -92,8 +92,10 @@ struct Footstep {
 };
 
 struct PlanStats {
-  std::size_t expansions = 0;      ///< Stances taken off the open list and expanded.
-  std::size_t steps_tried = 0;     ///< Actions evaluated.
+  std::size_t expansions = 0;  ///< Stances taken off the open list and expanded.
+  /// Actions considered: the action lattice's size for each expansion (the footholds a stance
+  /// foothold's actions reach are asked of the source once, the first time it stands).
+  std::size_t steps_tried = 0;
   std::size_t source_queries = 0;  ///< FootholdSource::Find calls.
   double time_s = 0.0;             ///< Wall-clock seconds of the whole plan.
   double source_s = 0.0;           ///< Of it, in the source's Find (fitting and contact).
