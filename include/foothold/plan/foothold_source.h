@@ -92,7 +92,8 @@ struct FootholdSourceOptions {
 /// turned to another yaw must also have no map surface more than 1 cm above it inside its
 /// footprint (the map's patches, stable or not, sampled on the terrain grid). Terrain heights:
 /// those samples (terrain the map does not hold is unknown). `map` and `foot` are referenced: they
-/// must outlive the source.
+/// must outlive the source. Contacts are cached (the source is not safe to call from several
+/// threads at once).
 /// @throws std::invalid_argument if options are invalid.
 std::unique_ptr<FootholdSource> MakeMapFootholdSource(const PatchMap& map, const Foot& foot,
                                                       const FootholdSourceOptions& options = {});
