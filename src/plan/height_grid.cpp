@@ -23,6 +23,8 @@ HeightGrid::HeightGrid(const GroundFrame& ground, std::span<const Eigen::Vector3
     : cell_m_(cell_m) {
   RequireValue(std::isfinite(cell_m) && cell_m > 0.0, "cell_m", cell_m,
                "must be a finite length > 0 (m)");
+  RequireValue(points_W.size() < (std::size_t{1} << 32), "points_W.size", points_W.size(),
+               "must be < 2^32 (the grid keeps 32-bit point indices)");
   // Three passes over the points, recomputing their ground coordinates rather than keeping
   // them: the bounding box of their cells, each point's slot and the slots' counts, then each
   // entry written once into its place (a counting sort). Memory first touched costs more than
@@ -54,8 +56,11 @@ HeightGrid::HeightGrid(const GroundFrame& ground, std::span<const Eigen::Vector3
   }
   std::vector<std::uint32_t> slot(points_W.size(), kNone);
   std::size_t slots = 0;
-  // ni * nj <= kDenseCellsPerPoint n + 1024, tested without the product (which may overflow).
-  if (n > 0 && (i_hi - i_lo + 1) <= (kDenseCellsPerPoint * n + 1024) / (j_hi - j_lo + 1)) {
+  // ni * nj <= kDenseCellsPerPoint n + 1024, tested without the product (which may overflow),
+  // and slots that fit the 32-bit offsets.
+  const std::int64_t dense_limit = kDenseCellsPerPoint * n + 1024;
+  if (n > 0 && dense_limit < (std::int64_t{1} << 32) &&
+      (i_hi - i_lo + 1) <= dense_limit / (j_hi - j_lo + 1)) {
     i0_ = i_lo;
     j0_ = j_lo;
     ni_ = i_hi - i_lo + 1;

@@ -30,7 +30,8 @@ namespace foothold::internal {
 class HeightGrid {
  public:
   /// Bins the finite points of points_W (m) into cells of cell_m (> 0) of `ground`.
-  /// @throws std::invalid_argument unless cell_m is finite and > 0.
+  /// @throws std::invalid_argument unless cell_m is finite and > 0 and there are fewer than
+  ///     2^32 points.
   HeightGrid(const GroundFrame& ground, std::span<const Eigen::Vector3f> points_W, double cell_m);
 
   /// The index (into points_W) of the highest point with height in [lo_m, hi_m] among the cells
