@@ -112,7 +112,8 @@ Solution Solve(const Setup& setup, std::span<const Eigen::Vector3d> p_P,
 // Statistics", Sec. 7.6) [sum psi^2 / (n - p)] / [sum psi' / n]^2 in place of s^2.
 bool ParameterCovariance(const QuadricStatistics& stats, int p, RobustLoss loss, LmMatrix* cov) {
   const int n = stats.count;
-  if (n <= p) return false;
+  // Statistics without the information matrix (a ranked candidate's) give no covariance.
+  if (n <= p || stats.information.rows() != p || stats.information.cols() != p) return false;
   double s2 = stats.sum_squared_residuals / (n - p);
   if (loss != RobustLoss::kNone) {
     const double slope = stats.sum_influence_slope / n;

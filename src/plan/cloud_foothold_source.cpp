@@ -7,6 +7,7 @@
 #include "foothold/common/error.h"
 #include "foothold/plan/foothold_source.h"
 #include "plan/height_grid.h"
+#include "plan/height_window.h"
 
 namespace foothold {
 namespace {
@@ -25,6 +26,7 @@ class CloudFootholdSource final : public FootholdSource {
   std::optional<StepFoothold> Find(const Eigen::Vector2d& g_G, double height_lo_m,
                                    double height_hi_m, const Eigen::Vector3d& heading_W,
                                    const SolePoseFilter& accept) const override {
+    internal::RequireNoNanWindow(height_lo_m, height_hi_m);
     // The wanted point snapped to the lattice of snap_radius_m, so that nearby wishes share a
     // fit; the seed is the highest cloud point in the window within the lattice spacing of it.
     const double s = options_.snap_radius_m.value_or(0.05);

@@ -1,6 +1,8 @@
 #include "plan/height_grid.h"
 
 #include <limits>
+#include <numbers>
+#include <string>
 
 #include "foothold/common/error.h"
 
@@ -23,13 +25,14 @@ HeightGrid::HeightGrid(const GroundFrame& ground, std::span<const Eigen::Vector3
     : cell_m_(cell_m) {
   RequireValue(std::isfinite(cell_m) && cell_m > 0.0, "cell_m", cell_m,
                "must be a finite length > 0 (m)");
-  RequireValue(points_W.size() < (std::size_t{1} << 32), "points_W.size", points_W.size(),
+  RequireValue(static_cast<std::uint64_t>(points_W.size()) < (std::uint64_t{1} << 32),
+               "points_W.size", points_W.size(),
                "must be < 2^32 (the grid keeps 32-bit point indices)");
-  // Three passes over the points, recomputing their ground coordinates rather than keeping
-  // them: the bounding box of their cells, each point's slot and the slots' counts, then each
-  // entry written once into its place (a counting sort). Memory first touched costs more than
-  // the arithmetic (the grid is built afresh for each frame), so the passes keep 4 bytes a
-  // point besides the entries.
+  // Each point's cell once (clamped to +-2e9, so it fits 32 bits), with the bounding box of the
+  // cells; then each point's slot and the slots' counts; then each entry written once into its
+  // place (a counting sort). Memory first touched costs more than the arithmetic (the grid is
+  // built afresh for each frame), so the passes keep 12 bytes a point besides the entries, and
+  // the entries' coordinates are computed again in the last pass (the same expression).
   // A point's cell is that of the float ground point its entry keeps (the one the queries
   // test), so that a query visiting the cells of a square visits every entry inside it.
   const auto entry_of = [&](std::size_t k) {
@@ -37,21 +40,20 @@ HeightGrid::HeightGrid(const GroundFrame& ground, std::span<const Eigen::Vector3
     return Entry{static_cast<float>(ground.Height(p)), static_cast<std::uint32_t>(k),
                  ground.Ground(p).cast<float>()};
   };
-  const auto cell_of = [&](std::size_t k) {
-    const Eigen::Vector2d g = entry_of(k).g.cast<double>();
-    return std::array<std::int64_t, 2>{Coord(g.x()), Coord(g.y())};
-  };
   constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::array<std::int32_t, 2>> cells(points_W.size());
   std::int64_t n = 0;
   std::int64_t i_lo = std::numeric_limits<std::int64_t>::max(), i_hi = -i_lo;
   std::int64_t j_lo = i_lo, j_hi = -i_lo;
   for (std::size_t k = 0; k < points_W.size(); ++k) {
     if (!points_W[k].allFinite()) continue;
-    const std::array<std::int64_t, 2> c = cell_of(k);
-    i_lo = std::min(i_lo, c[0]);
-    i_hi = std::max(i_hi, c[0]);
-    j_lo = std::min(j_lo, c[1]);
-    j_hi = std::max(j_hi, c[1]);
+    const Eigen::Vector2d g = entry_of(k).g.cast<double>();
+    const std::int64_t ci = Coord(g.x()), cj = Coord(g.y());
+    cells[k] = {static_cast<std::int32_t>(ci), static_cast<std::int32_t>(cj)};
+    i_lo = std::min(i_lo, ci);
+    i_hi = std::max(i_hi, ci);
+    j_lo = std::min(j_lo, cj);
+    j_hi = std::max(j_hi, cj);
     ++n;
   }
   std::vector<std::uint32_t> slot(points_W.size(), kNone);
@@ -68,16 +70,15 @@ HeightGrid::HeightGrid(const GroundFrame& ground, std::span<const Eigen::Vector3
     slots = static_cast<std::size_t>(ni_ * nj_);
     for (std::size_t k = 0; k < points_W.size(); ++k) {
       if (!points_W[k].allFinite()) continue;
-      const std::array<std::int64_t, 2> c = cell_of(k);
-      slot[k] = static_cast<std::uint32_t>((c[0] - i0_) * nj_ + (c[1] - j0_));
+      slot[k] = static_cast<std::uint32_t>((cells[k][0] - i0_) * nj_ + (cells[k][1] - j0_));
     }
   } else if (n > 0) {
     dense_ = false;
     for (std::size_t k = 0; k < points_W.size(); ++k) {
       if (!points_W[k].allFinite()) continue;
-      const std::array<std::int64_t, 2> c = cell_of(k);
-      slot[k] = sparse_.emplace(Key(c[0], c[1]), static_cast<std::uint32_t>(sparse_.size()))
-                    .first->second;
+      slot[k] =
+          sparse_.emplace(Key(cells[k][0], cells[k][1]), static_cast<std::uint32_t>(sparse_.size()))
+              .first->second;
     }
     slots = sparse_.size();
   }
@@ -97,6 +98,10 @@ HeightGrid::HeightGrid(const GroundFrame& ground, std::span<const Eigen::Vector3
 
 std::optional<std::size_t> HeightGrid::HighestIn(const Eigen::Vector2d& g_G, double radius_m,
                                                  double lo_m, double hi_m) const {
+  RequireValue(std::isfinite(radius_m) && radius_m >= 0.0, "radius_m", radius_m,
+               "must be a finite length >= 0 (m)");
+  RequireValue(!std::isnan(lo_m) && !std::isnan(hi_m), "height window",
+               std::to_string(lo_m) + ", " + std::to_string(hi_m), "must not be NaN (m)");
   std::optional<std::size_t> best;
   float best_height = -std::numeric_limits<float>::infinity();
   const double r2 = radius_m * radius_m;
@@ -118,14 +123,18 @@ std::optional<std::size_t> HeightGrid::HighestIn(const Eigen::Vector2d& g_G, dou
 
 double HeightGrid::MaxAlong(const Eigen::Vector2d& a_G, const Eigen::Vector2d& b_G,
                             double half_width_m) const {
+  RequireValue(std::isfinite(half_width_m) && half_width_m >= 0.0, "half_width_m", half_width_m,
+               "must be a finite length >= 0 (m)");
   const Eigen::Vector2d lo = a_G.cwiseMin(b_G).array() - half_width_m;
   const Eigen::Vector2d hi = a_G.cwiseMax(b_G).array() + half_width_m;
   const double w2 = half_width_m * half_width_m;
   // A cell none of whose points can lie in the corridor: its centre farther from the segment
   // than the half width plus the cell's half diagonal (with a margin for the float ground
   // coordinates the entries keep).
-  const double skip = half_width_m + cell_m_ * (0.5 * M_SQRT2 + 1e-6) +
+  const double skip = half_width_m + cell_m_ * (0.5 * std::numbers::sqrt2 + 1e-6) +
                       1e-6 * (lo.cwiseAbs().sum() + hi.cwiseAbs().sum());
+  // Cells at the clamp (+-2e9, Coord) hold every point beyond it, far from their centre.
+  const auto clamped = [](std::int64_t c) { return c <= -2000000000 || c >= 2000000000; };
   double best = -std::numeric_limits<double>::infinity();
   for (std::int64_t i = Coord(lo.x()); i <= Coord(hi.x()); ++i) {
     for (std::int64_t j = Coord(lo.y()); j <= Coord(hi.y()); ++j) {
@@ -133,7 +142,9 @@ double HeightGrid::MaxAlong(const Eigen::Vector2d& a_G, const Eigen::Vector2d& b
       if (cell.empty() || cell.front().height <= best) continue;
       const Eigen::Vector2d centre((static_cast<double>(i) + 0.5) * cell_m_,
                                    (static_cast<double>(j) + 0.5) * cell_m_);
-      if (SegmentDistance2(centre, a_G, b_G) > skip * skip) continue;
+      if (!clamped(i) && !clamped(j) && SegmentDistance2(centre, a_G, b_G) > skip * skip) {
+        continue;
+      }
       for (const Entry& e : cell) {
         if (e.height <= best) break;
         if (SegmentDistance2(e.g.cast<double>(), a_G, b_G) <= w2) {

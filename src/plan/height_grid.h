@@ -36,11 +36,13 @@ class HeightGrid {
 
   /// The index (into points_W) of the highest point with height in [lo_m, hi_m] among the cells
   /// within radius_m (ground distance of the point) of g_G; absent when there is none.
+  /// @throws std::invalid_argument unless radius_m is finite and >= 0 and neither bound is NaN.
   std::optional<std::size_t> HighestIn(const Eigen::Vector2d& g_G, double radius_m, double lo_m,
                                        double hi_m) const;
 
   /// The highest height of a point within half_width_m of the ground segment [a_G, b_G]
   /// (-infinity when there is none).
+  /// @throws std::invalid_argument unless half_width_m is finite and >= 0.
   double MaxAlong(const Eigen::Vector2d& a_G, const Eigen::Vector2d& b_G,
                   double half_width_m) const;
 

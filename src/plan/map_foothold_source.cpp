@@ -8,6 +8,7 @@
 #include "foothold/patch/sampling.h"
 #include "foothold/plan/foothold_source.h"
 #include "plan/height_grid.h"
+#include "plan/height_window.h"
 
 namespace foothold {
 namespace {
@@ -50,6 +51,7 @@ class MapFootholdSource final : public FootholdSource {
   std::optional<StepFoothold> Find(const Eigen::Vector2d& g_G, double height_lo_m,
                                    double height_hi_m, const Eigen::Vector3d& heading_W,
                                    const SolePoseFilter& accept) const override {
+    internal::RequireNoNanWindow(height_lo_m, height_hi_m);
     const double step = options_.yaw_resolution_deg * M_PI / 180.0;
     const long yaw_bin = std::lround(ground_.Yaw(heading_W) / step);
     const Eigen::Vector3d p_W = ground_.Point(g_G, 0.0);

@@ -161,6 +161,12 @@ TEST(AutoChoice, ReportsTheCandidatesItCompared) {
   EXPECT_TRUE(std::isnan(forced.cylinder_error_m));
   EXPECT_NEAR(forced.sphere_error_m, fit.sphere_error_m, 1e-9);
   EXPECT_NEAR(forced.k.x(), fit.k.x(), 1e-6);
+  // The sphere kAuto chose (ranked on its error alone, then refined) has its covariance, as the
+  // forced one does.
+  ASSERT_TRUE(fit.has_covariance);
+  ASSERT_TRUE(forced.has_covariance);
+  ASSERT_EQ(fit.covariance.rows(), forced.covariance.rows());
+  EXPECT_LT((fit.covariance - forced.covariance).norm(), 1e-3 * forced.covariance.norm());
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // applied to its seeds, and Analyze is PlaceContact then CheckContact, field for field.
 #include "foothold/pipeline/foothold_finder.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -106,6 +107,20 @@ TEST_F(FootholdFinderOnTheScene, AnalyzeIsPlaceThenCheck) {
         EXPECT_EQ(before.X_WS.R(), after.X_WS.R());
         EXPECT_TRUE(before.stable || !after.stable);
         turned_unstable += before.stable && !after.stable ? 1 : 0;
+        // The checks' rules (pipeline_options.h): the risk threshold follows the seed's noise,
+        // and a risky residual, unseen or unsupported ground or a bump under the sole is never
+        // stable.
+        ASSERT_TRUE(after.residual.has_value());
+        EXPECT_EQ(
+            after.residual->threshold_m,
+            std::max(options_.residual_threshold_m, options_.risk_sigmas * parts.noise_sigma_m));
+        const FootprintCheck& f = parts.footprint;
+        if (after.residual->risky || f.unseen > 0 || !f.centre_supported ||
+            f.points_high >= options_.max_bump_points ||
+            f.points_shadowing >= options_.max_bump_points ||
+            static_cast<double>(f.supported) < options_.min_support_share * f.cells) {
+          EXPECT_FALSE(after.stable);
+        }
         EXPECT_EQ(parts.outcome, SeedOutcome::kFoothold);
       } else {
         EXPECT_NE(parts.outcome, SeedOutcome::kFoothold);

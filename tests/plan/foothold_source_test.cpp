@@ -7,7 +7,9 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -32,45 +34,73 @@ void ExpectSameFoothold(const std::optional<StepFoothold>& a, const std::optiona
   EXPECT_EQ(a->map_index, b->map_index) << what;
 }
 
-// Wishes on a lattice over the scene's ground at several headings, asked of `plain` without a
-// filter and of `filtered` with a rejecting filter, an accepting one and none, in that order.
+// Wishes on a lattice over the scene's ground at several headings and height windows, asked of
+// `plain` without a filter and of `filtered` with a sequence of filters: one that rejects every
+// pose, one that accepts every pose, one that depends on the pose, none, and a rejecting one
+// again (after the foothold was checked). Each answer must be `plain`'s where the filter
+// accepts its pose and none where it rejects it.
 void ExpectFiltersKeepTheFootholds(const FootholdSource& plain, const FootholdSource& filtered,
                                    const char* kind) {
   const double inf = std::numeric_limits<double>::infinity();
   const GroundFrame& G = plain.ground();
-  int found = 0, seen_by_filter = 0;
+  // Accepts a sole whose centre lies on one side of a line across the scene.
+  const auto half = [&](const Pose& X_WS) { return X_WS.t().x() + 0.5 * X_WS.t().y() < 1.5; };
+  int found = 0, seen_by_filter = 0, half_accepted = 0, half_rejected = 0;
   for (double x = 0.5; x <= 2.6; x += 0.15) {
     for (double y = -0.9; y <= 0.9; y += 0.15) {
       for (const double yaw : {0.0, 0.6, -1.9}) {
-        const std::string what = std::string(kind) + " at " + std::to_string(x) + ", " +
-                                 std::to_string(y) + " yaw " + std::to_string(yaw);
-        const Eigen::Vector2d g_G = G.Ground(Eigen::Vector3d(x, y, 0.0));
-        const Eigen::Vector3d heading_W = G.Heading(yaw);
-        const std::optional<StepFoothold> want = plain.Find(g_G, -inf, inf, heading_W);
-        found += want.has_value() ? 1 : 0;
-        std::optional<Pose> shown;
-        const std::optional<StepFoothold> rejected =
-            filtered.Find(g_G, -inf, inf, heading_W, [&](const Pose& X_WS) {
-              shown = X_WS;
-              return false;
-            });
-        EXPECT_FALSE(rejected.has_value()) << what;
-        if (want.has_value()) {
-          // The filter saw the foothold's pose.
-          ASSERT_TRUE(shown.has_value()) << what;
-          EXPECT_EQ(shown->t(), want->X_WS.t()) << what;
-          EXPECT_EQ(shown->R(), want->X_WS.R()) << what;
-          ++seen_by_filter;
+        // Open, and a window about the scene's ground (the steps and rocks rise above it).
+        for (const auto& [lo, hi] : {std::pair{-inf, inf}, std::pair{-0.1, 0.12}}) {
+          const std::string what = std::string(kind) + " at " + std::to_string(x) + ", " +
+                                   std::to_string(y) + " yaw " + std::to_string(yaw) + " window " +
+                                   std::to_string(lo) + ".." + std::to_string(hi);
+          const Eigen::Vector2d g_G = G.Ground(Eigen::Vector3d(x, y, 0.0));
+          const Eigen::Vector3d heading_W = G.Heading(yaw);
+          const std::optional<StepFoothold> want = plain.Find(g_G, lo, hi, heading_W);
+          found += want.has_value() ? 1 : 0;
+          std::optional<Pose> shown;
+          EXPECT_FALSE(filtered
+                           .Find(g_G, lo, hi, heading_W,
+                                 [&](const Pose& X_WS) {
+                                   shown = X_WS;
+                                   return false;
+                                 })
+                           .has_value())
+              << what;
+          if (want.has_value()) {
+            // The filter saw the foothold's pose.
+            ASSERT_TRUE(shown.has_value()) << what;
+            EXPECT_EQ(shown->t(), want->X_WS.t()) << what;
+            EXPECT_EQ(shown->R(), want->X_WS.R()) << what;
+            ++seen_by_filter;
+          }
+          ExpectSameFoothold(
+              filtered.Find(g_G, lo, hi, heading_W, [](const Pose&) { return true; }), want,
+              what + " (accepted)");
+          const bool in_half = want.has_value() && half(want->X_WS);
+          half_accepted += in_half ? 1 : 0;
+          half_rejected += want.has_value() && !in_half ? 1 : 0;
+          ExpectSameFoothold(filtered.Find(g_G, lo, hi, heading_W, half),
+                             in_half ? want : std::nullopt, what + " (by the pose)");
+          ExpectSameFoothold(filtered.Find(g_G, lo, hi, heading_W), want, what + " (no filter)");
+          EXPECT_FALSE(
+              filtered.Find(g_G, lo, hi, heading_W, [](const Pose&) { return false; }).has_value())
+              << what << " (rejected once checked)";
         }
-        ExpectSameFoothold(
-            filtered.Find(g_G, -inf, inf, heading_W, [](const Pose&) { return true; }), want,
-            what + " (accepted)");
-        ExpectSameFoothold(filtered.Find(g_G, -inf, inf, heading_W), want, what + " (no filter)");
       }
     }
   }
-  EXPECT_GT(found, 40) << kind;
+  EXPECT_GT(found, 80) << kind;
   EXPECT_EQ(seen_by_filter, found) << kind;
+  EXPECT_GT(half_accepted, 20) << kind;  // the pose-dependent filter went both ways
+  EXPECT_GT(half_rejected, 20) << kind;
+  // A NaN bound is refused by name.
+  try {
+    plain.Find(G.Ground(Eigen::Vector3d(1, 0, 0)), std::nan(""), 1.0, G.Heading(0.0));
+    ADD_FAILURE() << kind << ": a NaN height bound was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("height window"), std::string::npos) << e.what();
+  }
 }
 
 TEST(FootholdSource, AFilterTurnsFootholdsDownAndKeepsTheRestTheSame) {

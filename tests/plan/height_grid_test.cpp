@@ -7,6 +7,8 @@
 #include <limits>
 #include <map>
 #include <random>
+#include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -111,9 +113,44 @@ TEST(HeightGrid, AnEmptyCloudHoldsNothing) {
   EXPECT_EQ(visits, 0);
 }
 
-TEST(HeightGrid, RejectsABadCell) {
+TEST(HeightGrid, FindsPointsBeyondTheCellIndexClamp) {
+  // At 1 cm cells, 3e7 m is beyond the +-2e9 cell indices: such points share the clamped edge
+  // cell, far from its nominal centre, and the corridor search must still see them.
+  const GroundFrame G(Eigen::Vector3d::UnitZ());
+  const std::vector<Eigen::Vector3f> points{Eigen::Vector3f(3e7f, 0.0f, 1.0f),
+                                            Eigen::Vector3f(0.0f, 0.0f, 0.5f)};
+  const HeightGrid grid(G, points, 0.01);
+  const Eigen::Vector2d far = G.Ground(points[0].cast<double>());
+  EXPECT_EQ(grid.MaxAlong(far - Eigen::Vector2d(1, 0), far + Eigen::Vector2d(1, 0), 0.1), 1.0);
+  EXPECT_EQ(grid.HighestIn(far, 0.5, -10.0, 10.0), std::optional<std::size_t>(0));
+  EXPECT_EQ(grid.MaxAlong({-1, 0}, {1, 0}, 0.1), 0.5);
+}
+
+TEST(HeightGrid, RejectsBadArgumentsNamingThem) {
   const GroundFrame G(Eigen::Vector3d::UnitZ());
   EXPECT_THROW(HeightGrid(G, {}, 0.0), std::invalid_argument);
+  const std::vector<Eigen::Vector3f> points{Eigen::Vector3f(0.0f, 0.0f, 0.0f)};
+  const HeightGrid grid(G, points, 0.02);
+  const auto message = [](const auto& call) {
+    try {
+      call();
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no throw");
+  };
+  EXPECT_NE(message([&] {
+              grid.MaxAlong({0, 0}, {1, 0}, -0.1);
+            }).find("half_width_m"),
+            std::string::npos);
+  EXPECT_NE(message([&] {
+              grid.HighestIn({0, 0}, -1.0, 0.0, 1.0);
+            }).find("radius_m"),
+            std::string::npos);
+  EXPECT_NE(message([&] {
+              grid.HighestIn({0, 0}, 0.1, std::nan(""), 1.0);
+            }).find("height window"),
+            std::string::npos);
 }
 
 }  // namespace

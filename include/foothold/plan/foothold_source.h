@@ -55,7 +55,9 @@ class FootholdSource {
   /// along up is in [height_lo_m, height_hi_m], its heading (the sole's x axis) the valid one
   /// nearest heading_W. Absent: none. With a filter, the same foothold where accept(its X_WS)
   /// is true and absent where it is false (a source may test the pose before its costly checks,
-  /// so accept may also see poses of footholds that are not stable).
+  /// so accept may also see poses of footholds that are not stable, and may see a pose more
+  /// than once: it must answer the same for the same pose).
+  /// @throws std::invalid_argument if a height bound is NaN (infinite bounds are open ends).
   virtual std::optional<StepFoothold> Find(const Eigen::Vector2d& g_G, double height_lo_m,
                                            double height_hi_m, const Eigen::Vector3d& heading_W,
                                            const SolePoseFilter& accept = {}) const = 0;
