@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -11,6 +12,8 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include "support/thrown_message.h"
 
 #include "foothold/contact/foot_factory.h"
 #include "foothold/pipeline/pipeline.h"
@@ -133,13 +136,8 @@ TEST_F(FootholdFinderOnTheScene, AnalyzeIsPlaceThenCheck) {
 }
 
 TEST_F(FootholdFinderOnTheScene, BadCallsThrowNamingTheField) {
-  const auto message = [](const auto& call) {
-    try {
-      call();
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string("no throw");
+  const auto message = [](const std::function<void()>& call) {
+    return test::ThrownMessage<std::invalid_argument>(call);
   };
   EXPECT_NE(message([&] { finder_->PlaceContact(nullptr, std::nullopt); }).find("seed"),
             std::string::npos);

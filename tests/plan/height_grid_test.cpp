@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <map>
 #include <random>
@@ -13,6 +14,8 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include "support/thrown_message.h"
 
 namespace foothold::internal {
 namespace {
@@ -131,13 +134,8 @@ TEST(HeightGrid, RejectsBadArgumentsNamingThem) {
   EXPECT_THROW(HeightGrid(G, {}, 0.0), std::invalid_argument);
   const std::vector<Eigen::Vector3f> points{Eigen::Vector3f(0.0f, 0.0f, 0.0f)};
   const HeightGrid grid(G, points, 0.02);
-  const auto message = [](const auto& call) {
-    try {
-      call();
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string("no throw");
+  const auto message = [](const std::function<void()>& call) {
+    return test::ThrownMessage<std::invalid_argument>(call);
   };
   EXPECT_NE(message([&] {
               grid.MaxAlong({0, 0}, {1, 0}, -0.1);

@@ -7,11 +7,13 @@
 
 namespace foothold::test {
 
-/// what() of the exception `call` throws, or "(no throw)".
-inline std::string ThrownMessage(const std::function<void()>& call) {
+/// what() of the exception of type E `call` throws, or "(no throw)" (an exception of another
+/// type escapes).
+template <typename E = std::exception>
+std::string ThrownMessage(const std::function<void()>& call) {
   try {
     call();
-  } catch (const std::exception& e) {
+  } catch (const E& e) {
     return e.what();
   }
   return "(no throw)";
