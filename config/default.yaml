@@ -16,6 +16,8 @@ random_seed: 0                # the random choices (deterministic for a fixed va
 
 # Neighborhoods and fits
 radius_m: 0                   # neighborhood radius; 0: 1.1 x the foot's footprint radius
+neighborhood_sample: index_order # index_order (keep every k-th point of each neighborhood) or
+                              # image_lattice (read a lattice of an image's pixels: faster fits)
 viewpoint_m: null             # patch normals point to it; null: the cloud's VIEWPOINT
 fit:
   surface: auto               # auto, plane, paraboloid, sphere or cylinder

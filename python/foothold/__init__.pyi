@@ -586,6 +586,10 @@ class SeedMethod(enum.Enum):
     spread = ...
     salient = ...
 
+class NeighborhoodSample(enum.Enum):
+    index_order = ...
+    image_lattice = ...
+
 class ScoreOptions:
     def __init__(self, **fields: Any) -> None: ...
     positive_residual_scale_m: float
@@ -608,6 +612,7 @@ class PipelineOptions:
     salient_normal_radius_m: float
     random_seed: int
     radius_m: float
+    neighborhood_sample: NeighborhoodSample
     fit: FitOptions
     viewpoint_W: Optional[_F64]
     up_W: Optional[_F64]
@@ -651,6 +656,7 @@ class SeedFitOptions:
     radius_m: float
     fit: FitOptions
     neighborhood_max_points: int
+    neighborhood_sample: NeighborhoodSample
     threads: int
     def validate(self) -> None: ...
 

@@ -38,6 +38,15 @@ void BindOptions(py::module_& m) {
       .value("salient", SeedMethod::kSalient,
              "Salient seeds (salient_seeds: ICRA 2014's DoN and DoNG tests, gravity = -up).");
 
+  py::enum_<NeighborhoodSample>(m, "NeighborhoodSample",
+                                "Which points of a neighborhood a fit keeps (C++ seed_fit.h).")
+      .value("index_order", NeighborhoodSample::kIndexOrder,
+             "Every floor(i n / m)-th point of the whole neighborhood, in index order (the "
+             "default).")
+      .value("image_lattice", NeighborhoodSample::kImageLattice,
+             "On an image window, the hits at a lattice of its pixels only (faster fits; "
+             "num_points estimated); on a k-d tree the same as index_order.");
+
   py::class_<ScoreOptions>(m, "ScoreOptions",
                            "The scales of the foothold score (C++ score.h, docs/pipeline.md): "
                            "score = f_pr * f_stab * f_slope * f_fit, each factor in (0, 1].")
@@ -112,6 +121,8 @@ void BindOptions(py::module_& m) {
       .def_readwrite("radius_m", &PipelineOptions::radius_m,
                      "The neighborhood radius r (m), >= 0; 0: 1.1 times the foot's footprint "
                      "radius (0.123 m for a 0.20 x 0.10 m sole).")
+      .def_readwrite("neighborhood_sample", &PipelineOptions::neighborhood_sample,
+                     "Which points of each neighborhood the fit keeps (NeighborhoodSample).")
       .def_readwrite("fit", &PipelineOptions::fit,
                      "The fit and its validation (default_pipeline_fit_options()). Its "
                      "viewpoint_W is replaced by viewpoint_W below, or by the cloud's sensor "
@@ -223,6 +234,8 @@ void BindSeedFits(py::module_& m) {
                      "At most this many neighborhood points go to fit_patch, >= 0 (0: all), the "
                      "points floor(i n / m) in index order, so that the boundary and the "
                      "validation tests see only them too.")
+      .def_readwrite("neighborhood_sample", &SeedFitOptions::neighborhood_sample,
+                     "Which points neighborhood_max_points keeps (NeighborhoodSample).")
       .def_readwrite("threads", &SeedFitOptions::threads,
                      "Worker threads, >= 0; 0: all cores (1). The result does not depend on it, "
                      "bit for bit.")

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -67,6 +68,34 @@ void NeighborhoodIndex::Radius(const Eigen::Vector3d& center_W, double radius_m,
     impl_->tree->Radius(center_W, radius_m, indices);
     std::sort(indices->begin(), indices->end());
   }
+}
+
+std::size_t NeighborhoodIndex::RadiusSample(const Eigen::Vector3d& center_W, double radius_m,
+                                            std::size_t max_points,
+                                            std::vector<std::size_t>* indices) const {
+  RequireQuery(center_W, radius_m, indices);
+  RequireValue(max_points > 0, "max_points", max_points, "must be > 0");
+  indices->clear();
+  std::size_t n = 0;
+  if (impl_->window) {
+    const auto stride = static_cast<std::size_t>(
+        impl_->window->RadiusSample(center_W, radius_m, max_points, indices));
+    n = indices->size() * stride * stride;
+  } else {
+    impl_->tree->Radius(center_W, radius_m, indices);
+    std::sort(indices->begin(), indices->end());
+    n = indices->size();
+  }
+  // Every floor(i L / m)-th of the L found (in place: the k-th kept is at or after k).
+  const std::size_t found = indices->size();
+  if (found > max_points) {
+    for (std::size_t i = 0; i < max_points; ++i) {
+      (*indices)[i] =
+          (*indices)[static_cast<std::size_t>(static_cast<std::uint64_t>(i) * found / max_points)];
+    }
+    indices->resize(max_points);
+  }
+  return n;
 }
 
 void NeighborhoodIndex::RadiusOverBox(const Eigen::Vector3d& center_W, double radius_m,

@@ -24,6 +24,10 @@ constexpr double kInlierPixels = 0.5;
 constexpr std::size_t kModelFitPoints = 2048;
 // The fewest valid points a camera model is estimated from.
 constexpr std::size_t kMinValidPoints = 100;
+// RadiusSample's lattice keeps at least this many window pixels per requested point: the ball
+// covers about half of its window on a surface facing the camera (pi/4 of the window's box, less
+// the returns off the surface), so the lattice then holds about twice the points asked for.
+constexpr double kSamplePixelsPerPoint = 4.0;
 
 struct Candidate {
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();
@@ -286,7 +290,19 @@ PinholeWindow::FloatBand PinholeWindow::MakeFloatBand(const Eigen::Vector3d& cen
 
 void PinholeWindow::Radius(const Eigen::Vector3d& center, double radius_m,
                            std::vector<std::size_t>* out) const {
-  Scan<false>(center, radius_m, nullptr, out, nullptr);
+  Scan<false>(center, radius_m, nullptr, 0, out, nullptr);
+}
+
+int PinholeWindow::RadiusSample(const Eigen::Vector3d& center, double radius_m,
+                                std::size_t max_points, std::vector<std::size_t>* out) const {
+  const std::size_t first = out->size();
+  const int stride = Scan<false>(center, radius_m, nullptr, max_points, out, nullptr);
+  if (stride == 1 || out->size() - first >= max_points) return stride;
+  // The lattice held fewer than max_points hits (a ball that fills little of its window, such
+  // as a slanted surface's): every pixel, so that the sample is never smaller than
+  // min(n, max_points).
+  out->resize(first);
+  return Scan<false>(center, radius_m, nullptr, 0, out, nullptr);
 }
 
 void PinholeWindow::RadiusOverBox(const Eigen::Vector3d& center, double radius_m,
@@ -309,12 +325,14 @@ void PinholeWindow::RadiusOverBox(const Eigen::Vector3d& center, double radius_m
   box.axes = axes.cast<float>();
   box.half_x = std::nextafter(static_cast<float>(half_m.x() + m), INFINITY);
   box.half_y = std::nextafter(static_cast<float>(half_m.y() + m), INFINITY);
-  Scan<true>(center, radius_m, &box, out, over_box);
+  Scan<true>(center, radius_m, &box, 0, out, over_box);
 }
 
 template <bool kOverBox>
-void PinholeWindow::Scan(const Eigen::Vector3d& center, double radius_m, const FloatBox* box,
-                         std::vector<std::size_t>* out, std::vector<std::size_t>* over_box) const {
+int PinholeWindow::Scan(const Eigen::Vector3d& center, double radius_m, const FloatBox* box,
+                        std::size_t max_points, std::vector<std::size_t>* out,
+                        std::vector<std::size_t>* over_box) const {
+  int stride = 1;
   const double r = radius_m;
   const std::size_t first_over = kOverBox ? over_box->size() : 0;
   const double r2 = r * r;
@@ -373,16 +391,24 @@ void PinholeWindow::Scan(const Eigen::Vector3d& center, double radius_m, const F
     if (r0 <= r1 && c0 <= c1) {
       const std::size_t pixels =
           static_cast<std::size_t>(r1 - r0 + 1) * static_cast<std::size_t>(c1 - c0 + 1);
-      out->reserve(out->size() + pixels);
+      if (max_points > 0) {
+        const double s = std::floor(
+            std::sqrt(static_cast<double>(pixels) / (kSamplePixelsPerPoint * max_points)));
+        stride = static_cast<int>(std::clamp(s, 1.0, 64.0));
+      }
+      out->reserve(out->size() + pixels / static_cast<std::size_t>(stride * stride) + 1);
       if constexpr (kOverBox) over_box->reserve(over_box->size() + pixels);
     }
     const FloatBand band = MakeFloatBand(center, r, r2);
     const Eigen::Vector3d c = center;
     const float cx = static_cast<float>(c.x()), cy = static_cast<float>(c.y());
     const float cz = static_cast<float>(c.z());
-    for (int row = r0; row <= r1; ++row) {
+    // The lattice: rows and columns that are multiples of the stride (of the image, so that a
+    // sample does not shift with the window).
+    const auto on_lattice = [stride](int v) { return (v + stride - 1) / stride * stride; };
+    for (int row = on_lattice(r0); row <= r1; row += stride) {
       const std::size_t base = static_cast<std::size_t>(row) * static_cast<std::size_t>(width_);
-      for (int start = c0; start <= c1; start += kChunk) {
+      for (int start = on_lattice(c0); start <= c1; start += kChunk) {
         const int end = std::min(c1 + 1, start + kChunk);
         const std::size_t from = base + static_cast<std::size_t>(start);
         const int length = end - start;
@@ -399,7 +425,7 @@ void PinholeWindow::Scan(const Eigen::Vector3d& center, double radius_m, const F
         }
         std::size_t count = 0;
         std::size_t box_count = 0;
-        for (int k = 0; k < length; ++k) {
+        for (int k = (stride - start % stride) % stride; k < length; k += stride) {
           const std::size_t i = from + static_cast<std::size_t>(k);
           std::int32_t v = verdict[k];
           if (v == 1) v = WithinRadius(Eigen::Vector3f(x_[i], y_[i], z_[i]), c, r2) ? 2 : 0;
@@ -442,6 +468,7 @@ void PinholeWindow::Scan(const Eigen::Vector3d& center, double radius_m, const F
                          over_box->end());
     }
   }
+  return stride;
 }
 
 }  // namespace foothold::internal

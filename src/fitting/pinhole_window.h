@@ -52,6 +52,13 @@ class PinholeWindow {
   /// internal::WithinRadius(p, center, radius^2).
   void Radius(const Eigen::Vector3d& center, double radius_m, std::vector<std::size_t>* out) const;
 
+  /// A sample of Radius's hits into `out`, increasing: those at the pixels whose column and row
+  /// are multiples of a stride s >= 1 (the largest with at least kSamplePixelsPerPoint x
+  /// max_points x s^2 pixels in the window), and every exception point of the ball; when that
+  /// lattice holds fewer than max_points hits, every hit (s = 1). Returns s.
+  int RadiusSample(const Eigen::Vector3d& center, double radius_m, std::size_t max_points,
+                   std::vector<std::size_t>* out) const;
+
   /// Radius into `out`, and into `over_box` the hits whose float coordinates along the rows of
   /// `axes` (norm <= 1 + 1e-6) from `center` are within `half_m` widened by the proven margin
   /// of NeighborhoodIndex::RadiusOverBox (a superset of the hits over the box in double).
@@ -88,10 +95,12 @@ class PinholeWindow {
              static_cast<std::int32_t>(std::abs(by) <= half_y);
     }
   };
-  // Both searches: over_box and box are null for Radius.
+  // Every search: over_box and box are null for Radius; max_points > 0 scans RadiusSample's
+  // lattice (and returns its stride), 0 every pixel (and returns 1).
   template <bool kOverBox>
-  void Scan(const Eigen::Vector3d& center, double radius_m, const FloatBox* box,
-            std::vector<std::size_t>* out, std::vector<std::size_t>* over_box) const;
+  int Scan(const Eigen::Vector3d& center, double radius_m, const FloatBox* box,
+           std::size_t max_points, std::vector<std::size_t>* out,
+           std::vector<std::size_t>* over_box) const;
 
   int width_ = 0;
   int height_ = 0;

@@ -5,10 +5,26 @@
 #include <string>
 #include <vector>
 
+#include "common/enum_text.h"
 #include "common/parallel_for.h"
 #include "foothold/common/error.h"
 
 namespace foothold {
+
+std::string_view ToString(NeighborhoodSample sample) {
+  switch (sample) {
+    case NeighborhoodSample::kIndexOrder:
+      return "index_order";
+    case NeighborhoodSample::kImageLattice:
+      return "image_lattice";
+  }
+  return "unknown";
+}
+
+NeighborhoodSample NeighborhoodSampleFromString(std::string_view name, std::string_view field) {
+  return internal::EnumFromText<NeighborhoodSample>(
+      name, static_cast<std::size_t>(NeighborhoodSample::kImageLattice) + 1, field);
+}
 
 void ValidateSeedFitOptions(const SeedFitOptions& options) {
   RequireValue(std::isfinite(options.radius_m) && options.radius_m > 0.0, "radius_m",
@@ -24,15 +40,24 @@ SeedFit FitAtSeed(const PointCloud& cloud, const NeighborhoodIndex& index,
   // Per-call buffers: a thread_local cache would save two allocations per seed but keep
   // memory alive in every thread that ever called this.
   std::vector<std::size_t> indices;
-  index.Radius(seed_W, options.radius_m, &indices);
-  const std::size_t n = indices.size();
+  std::size_t n = 0;
+  if (options.neighborhood_max_points > 0 &&
+      options.neighborhood_sample == NeighborhoodSample::kImageLattice) {
+    n = index.RadiusSample(seed_W, options.radius_m,
+                           static_cast<std::size_t>(options.neighborhood_max_points), &indices);
+  } else {
+    index.Radius(seed_W, options.radius_m, &indices);
+    n = indices.size();
+  }
+  // kIndexOrder: every floor(i n / m)-th (RadiusSample subsamples its own hits the same way).
   const auto max_points = static_cast<std::size_t>(options.neighborhood_max_points);
-  const std::size_t m = max_points > 0 && n > max_points ? max_points : n;
+  const std::size_t found = indices.size();
+  const std::size_t m = max_points > 0 && found > max_points ? max_points : found;
   std::vector<Eigen::Vector3d> points_W;
   points_W.reserve(m);
   for (std::size_t i = 0; i < m; ++i) {
     const std::size_t k =
-        m == n ? i : static_cast<std::size_t>(static_cast<std::uint64_t>(i) * n / m);
+        m == found ? i : static_cast<std::size_t>(static_cast<std::uint64_t>(i) * found / m);
     points_W.push_back(cloud.points[indices[k]].cast<double>());
   }
   SeedFit out;

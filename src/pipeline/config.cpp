@@ -169,6 +169,12 @@ PipelineConfig ParsePipelineConfig(std::string_view text, std::string_view sourc
         }},
        {"radius_m",
         [&](const YAML::Node& n, const std::string& k) { o.radius_m = r.Number(n, k); }},
+       {"neighborhood_sample",
+        [&](const YAML::Node& n, const std::string& k) {
+          const std::string s = r.String(n, k);
+          o.neighborhood_sample =
+              r.Checked(n, k, [&] { return NeighborhoodSampleFromString(s, k); });
+        }},
        {"fit", [&](const YAML::Node& n, const std::string&) { ReadFit(r, n, &o.fit); }},
        {"viewpoint_m",
         [&](const YAML::Node& n, const std::string& k) { o.viewpoint_W = r.OptionalVector(n, k); }},

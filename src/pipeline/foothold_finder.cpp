@@ -230,6 +230,7 @@ FootholdFinder::FootholdFinder(const PointCloud& cloud, const Foot& foot,
   fit_options_.fit = options.fit;
   fit_options_.fit.viewpoint_W = viewpoint_W_;
   fit_options_.neighborhood_max_points = options.fit.max_points;
+  fit_options_.neighborhood_sample = options.neighborhood_sample;
   reach_ball_m_ = std::hypot(foot.FootprintRadius(), options.residual_reach_m);
   for (int k = 0; k < 5; ++k) {
     grids_->grids.emplace_back(foot, options.footprint_cell_m * (1 << k));

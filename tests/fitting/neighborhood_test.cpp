@@ -12,6 +12,7 @@
 #include <Eigen/Geometry>
 
 #include "support/depth_camera_sim.h"
+#include "support/thrown_message.h"
 
 namespace foothold {
 namespace {
@@ -425,6 +426,97 @@ TEST(NeighborhoodIndex, RadiusOverBoxRejectsBadArguments) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("axes_W.row(1)"), std::string::npos) << e.what();
   }
+}
+
+// Every floor(i n / m)-th of `all` (m = min(n, max_points)), as RadiusSample documents.
+std::vector<std::size_t> EveryKth(const std::vector<std::size_t>& all, std::size_t max_points) {
+  const std::size_t n = all.size();
+  const std::size_t m = std::min(n, max_points);
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < m; ++i) out.push_back(all[i * n / m]);
+  return out;
+}
+
+// The ball's points at the pixels whose row and column are multiples of s (brute force).
+std::vector<std::size_t> LatticeOf(const PointCloud& cloud, const std::vector<std::size_t>& ball,
+                                   std::size_t s) {
+  std::vector<std::size_t> out;
+  for (const std::size_t i : ball) {
+    if ((i % cloud.width) % s == 0 && (i / cloud.width) % s == 0) out.push_back(i);
+  }
+  return out;
+}
+
+TEST(NeighborhoodIndex, RadiusSampleIsEveryKthPointOfTheBallOnAKdTree) {
+  std::mt19937_64 rng(21);
+  const PointCloud cloud = SimulatedCloud(3);
+  const NeighborhoodIndex tree(cloud, NeighborhoodSearch::kKdTree);
+  std::vector<std::size_t> sample;
+  for (const Eigen::Vector3d& c : QueryCentres(cloud, 60, rng)) {
+    for (const std::size_t max_points : {1u, 7u, 256u, 100000u}) {
+      const std::vector<std::size_t> ball = BruteForce(cloud, c, 0.12);
+      EXPECT_EQ(tree.RadiusSample(c, 0.12, max_points, &sample), ball.size());
+      ASSERT_EQ(sample, EveryKth(ball, max_points)) << c.transpose() << " m " << max_points;
+    }
+  }
+}
+
+TEST(NeighborhoodIndex, RadiusSampleIsEveryKthLatticePointOfTheBallOnAnImage) {
+  // With (0, 0, 0) returns, which the window keeps off its pixels: the lattice holds them all.
+  PointCloud cloud = SimulatedCloud(4);
+  for (std::size_t i = 0; i < cloud.points.size(); i += 1009) cloud.points[i].setZero();
+  const NeighborhoodIndex window(cloud);
+  ASSERT_EQ(window.method(), NeighborhoodSearch::kImageWindow);
+  std::mt19937_64 rng(22);
+  std::uniform_real_distribution<double> radius(0.02, 0.3);
+  std::vector<std::size_t> sample;
+  int strided = 0;
+  int every_pixel = 0;
+  std::vector<Eigen::Vector3d> centres = QueryCentres(cloud, 150, rng);
+  centres.push_back(Eigen::Vector3d::Zero());  // the zero returns
+  for (const Eigen::Vector3d& c : centres) {
+    const double r = radius(rng);
+    const std::size_t max_points = centres.size() % 2 == 0 ? 256 : 64;
+    const std::size_t n = window.RadiusSample(c, r, max_points, &sample);
+    const std::vector<std::size_t> ball = BruteForce(cloud, c, r);
+    ASSERT_EQ(sample.size(), std::min(ball.size(), max_points)) << c.transpose() << " r " << r;
+    // Some stride s explains the sample and the count: the lattice hits' every k-th, with the
+    // zero returns (exceptions to the camera model) among them, and n = their number s^2.
+    bool explained = false;
+    for (std::size_t s = 1; s <= 64 && !explained; ++s) {
+      std::vector<std::size_t> lattice = LatticeOf(cloud, ball, s);
+      for (const std::size_t i : ball) {
+        if (cloud.points[i].isZero() && !std::binary_search(lattice.begin(), lattice.end(), i)) {
+          lattice.insert(std::upper_bound(lattice.begin(), lattice.end(), i), i);
+        }
+      }
+      if (s > 1 && lattice.size() < max_points) continue;  // RadiusSample reads every pixel then
+      if (n == lattice.size() * s * s && sample == EveryKth(lattice, max_points)) {
+        explained = true;
+        (s > 1 ? strided : every_pixel) += 1;
+      }
+    }
+    EXPECT_TRUE(explained) << c.transpose() << " r " << r << " n " << n;
+  }
+  // Both kinds were seen: dense balls read on a lattice, small or thin ones on every pixel.
+  EXPECT_GT(strided, 20);
+  EXPECT_GT(every_pixel, 20);
+}
+
+TEST(NeighborhoodIndex, RadiusSampleRejectsBadArguments) {
+  std::mt19937_64 rng(3);
+  const NeighborhoodIndex index(RandomCloud(50, 0.0, rng));
+  std::vector<std::size_t> sample;
+  const Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  EXPECT_NO_THROW(index.RadiusSample(c, 0.1, 1, &sample));
+  EXPECT_NE(test::ThrownMessage<std::invalid_argument>([&] {
+              index.RadiusSample(c, 0.1, 0, &sample);
+            }).find("max_points"),
+            std::string::npos);
+  EXPECT_THROW(index.RadiusSample(c, 0.1, 8, nullptr), std::invalid_argument);
+  EXPECT_THROW(index.RadiusSample(Eigen::Vector3d(0, NAN, 0), 0.1, 8, &sample),
+               std::invalid_argument);
+  EXPECT_THROW(index.RadiusSample(c, -0.1, 8, &sample), std::invalid_argument);
 }
 
 }  // namespace

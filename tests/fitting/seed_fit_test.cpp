@@ -2,10 +2,12 @@
 // in seed order, and clean failures.
 #include "foothold/fitting/seed_fit.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -69,6 +71,70 @@ TEST(FitAtSeeds, EachSeedIsFitPatchOnItsNeighborhood) {
   EXPECT_EQ(fits.back().fit.rejection, PatchRejection::kTooFewPoints);
   // Most of the scene is fittable terrain at this radius.
   EXPECT_GE(accepted, 15);
+}
+
+// neighborhood_max_points with each sample: FitPatch on the points the sample names (by hand
+// for kIndexOrder, RadiusSample's for kImageLattice), and on a k-d tree both samples the same.
+TEST(FitAtSeeds, EachNeighborhoodSampleIsFitPatchOnItsPoints) {
+  const PointCloud cloud = SceneCloud();
+  const NeighborhoodIndex window(cloud);
+  const NeighborhoodIndex tree(cloud, NeighborhoodSearch::kKdTree);
+  ASSERT_EQ(window.method(), NeighborhoodSearch::kImageWindow);
+  std::vector<Eigen::Vector3d> seeds_W;
+  std::mt19937_64 rng(5);
+  std::uniform_int_distribution<std::size_t> pick(0, cloud.size() - 1);
+  while (seeds_W.size() < 20) {
+    const Eigen::Vector3f& p = cloud.points[pick(rng)];
+    if (IsValidPoint(p)) seeds_W.push_back(p.cast<double>());
+  }
+  SeedFitOptions options;
+  options.fit.viewpoint_W = cloud.sensor_origin;
+  options.neighborhood_max_points = 24;
+  for (const NeighborhoodIndex* index : {&window, &tree}) {
+    std::vector<std::vector<SeedFit>> by_sample;
+    for (const NeighborhoodSample sample :
+         {NeighborhoodSample::kIndexOrder, NeighborhoodSample::kImageLattice}) {
+      SCOPED_TRACE(std::string(ToString(sample)) + (index == &tree ? " k-d tree" : " window"));
+      options.neighborhood_sample = sample;
+      by_sample.push_back(FitAtSeeds(cloud, *index, seeds_W, options));
+      for (std::size_t s = 0; s < seeds_W.size(); ++s) {
+        std::vector<Eigen::Vector3d> points;
+        std::size_t n = 0;
+        if (sample == NeighborhoodSample::kImageLattice) {
+          std::vector<std::size_t> indices;
+          n = index->RadiusSample(seeds_W[s], options.radius_m, 24, &indices);
+          for (const std::size_t i : indices) points.push_back(cloud.points[i].cast<double>());
+        } else {
+          const std::vector<Eigen::Vector3d> all =
+              BruteNeighborhood(cloud, seeds_W[s], options.radius_m);
+          n = all.size();
+          const std::size_t m = std::min<std::size_t>(n, 24);
+          for (std::size_t i = 0; i < m; ++i) points.push_back(all[i * n / m]);
+        }
+        ASSERT_LE(points.size(), 24u);
+        const PatchFit expected = FitPatch(points, options.fit);
+        const SeedFit& fit = by_sample.back()[s];
+        EXPECT_EQ(fit.num_points, n) << s;
+        EXPECT_EQ(fit.fit.rejection, expected.rejection) << s;
+        ASSERT_EQ(fit.fit.patch.has_value(), expected.patch.has_value()) << s;
+        if (expected.patch.has_value()) {
+          EXPECT_EQ(fit.fit.patch->k(), expected.patch->k()) << s;
+          EXPECT_EQ(fit.fit.patch->pose().t(), expected.patch->pose().t()) << s;
+        }
+      }
+    }
+    if (index == &tree) {
+      for (std::size_t s = 0; s < seeds_W.size(); ++s) {
+        EXPECT_EQ(by_sample[0][s].num_points, by_sample[1][s].num_points);
+        // Equal, or both NaN (a test not reached).
+        const auto same = [](double a, double b) { return a == b || (a != a && b != b); };
+        EXPECT_TRUE(same(by_sample[0][s].fit.coverage, by_sample[1][s].fit.coverage)) << s;
+        EXPECT_TRUE(same(by_sample[0][s].fit.rms_distance_m, by_sample[1][s].fit.rms_distance_m))
+            << s;
+        EXPECT_EQ(by_sample[0][s].fit.rejection, by_sample[1][s].fit.rejection) << s;
+      }
+    }
+  }
 }
 
 TEST(FitAtSeeds, NoSeedsNoFits) {

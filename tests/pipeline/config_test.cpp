@@ -113,6 +113,7 @@ TEST(PipelineConfig, DefaultFileHoldsEveryDefault) {
   EXPECT_EQ(o.salient_normal_radius_m, d.salient_normal_radius_m);
   EXPECT_EQ(o.random_seed, d.random_seed);
   EXPECT_EQ(o.radius_m, d.radius_m);
+  EXPECT_EQ(o.neighborhood_sample, d.neighborhood_sample);
   EXPECT_EQ(o.viewpoint_W, d.viewpoint_W);
   EXPECT_EQ(o.up_W, d.up_W);
   EXPECT_EQ(o.max_slope_deg, d.max_slope_deg);
@@ -146,12 +147,14 @@ TEST(PipelineConfig, KeysOverrideAndOthersStay) {
   EXPECT_EQ(ParsePipelineConfig("", "empty.yaml").options.seed_count, 300u);
   // up: auto (and null) leave up to EstimateUp; so do the noise model's auto values.
   const PipelineConfig automatic = ParsePipelineConfig(
-      "up: auto\nnoise_floor_m: auto\nnoise_quadratic_per_m: 0.002\nseed_method: dense\n",
+      "up: auto\nnoise_floor_m: auto\nnoise_quadratic_per_m: 0.002\nseed_method: dense\n"
+      "neighborhood_sample: image_lattice\n",
       "auto.yaml");
   EXPECT_FALSE(automatic.options.up_W.has_value());
   EXPECT_FALSE(automatic.options.noise_floor_m.has_value());
   EXPECT_EQ(automatic.options.noise_quadratic_per_m, 0.002);
   EXPECT_EQ(automatic.options.seed_method, SeedMethod::kDense);
+  EXPECT_EQ(automatic.options.neighborhood_sample, NeighborhoodSample::kImageLattice);
   EXPECT_FALSE(ParsePipelineConfig("up: null\n", "null.yaml").options.up_W.has_value());
 }
 
@@ -173,6 +176,8 @@ TEST(PipelineConfig, ErrorsNameFileLineAndKey) {
             std::string::npos);
   EXPECT_NE(ErrorOf("fit: 3\n").find("'fit'"), std::string::npos);
   EXPECT_NE(ErrorOf("seed_method: random\n").find("'seed_method'"), std::string::npos);
+  EXPECT_NE(ErrorOf("neighborhood_sample: grid\n").find("'neighborhood_sample'"),
+            std::string::npos);
   EXPECT_NE(ErrorOf("fit:\n  surface: cone\n").find("'fit.surface'"), std::string::npos);
   EXPECT_NE(ErrorOf("foot: box:1\n").find("'foot'"), std::string::npos);
   EXPECT_NE(ErrorOf("score:\n  margin_scale_m: [1]\n").find("'score.margin_scale_m'"),

@@ -5,6 +5,7 @@
 // precision 1.000 on all but seed 7 (0.988; 762 of 763 stable footholds truly safe), coverage
 // 0.809, 0.819, 0.769, 0.760, 0.803, 0.760, 0.781, 0.789, 0.813. Seeds 5 and 6 each had a sole
 // corner over the hidden far flank of a rock before the footprint's shadow rule.
+#include <initializer_list>
 #include <memory>
 
 #include <gtest/gtest.h>
@@ -17,14 +18,17 @@
 namespace foothold {
 namespace {
 
-TEST(PipelineTruth, StableFootholdsAreSafeAndCoverTheSeenGround) {
+// The truth test on `seeds` with the defaults, but for the neighborhood sample.
+void ExpectSafeAndCovering(std::initializer_list<std::uint64_t> seeds, NeighborhoodSample sample,
+                           double min_coverage) {
   const std::unique_ptr<Foot> foot = ParseFoot("rect:0.20x0.10");
   std::size_t stable = 0, safe = 0;
-  for (const std::uint64_t seed : {1u, 2u, 4u, 5u, 6u}) {
+  for (const std::uint64_t seed : seeds) {
     SCOPED_TRACE(seed);
     const SimulatedScan& scan = test::SceneScan(640, 480, seed);
     PipelineOptions options;
     options.threads = 0;
+    options.neighborhood_sample = sample;
     const PipelineResult result = RunPipeline(scan.cloud, *foot, options);
     EXPECT_EQ(result.up.source, UpSource::kViewpoint);
     std::vector<SoleClaim> claims;
@@ -36,13 +40,24 @@ TEST(PipelineTruth, StableFootholdsAreSafeAndCoverTheSeenGround) {
     const TruthEvaluation e = EvaluateFootholds(DefaultTerrain(), DepthCamera{}, scan, claims);
     std::cout << "seed " << seed << ": " << claims.size() << " footholds, " << e.stable
               << " stable, " << e.stable_safe << " truly safe, coverage " << e.coverage << "\n";
-    EXPECT_GE(e.coverage, 0.75);
+    EXPECT_GE(e.coverage, min_coverage);
     EXPECT_GE(e.stable, 60u);
     EXPECT_GE(e.precision, 0.99);
     stable += e.stable;
     safe += e.stable_safe;
   }
   EXPECT_GE(static_cast<double>(safe) / static_cast<double>(stable), 0.99);
+}
+
+TEST(PipelineTruth, StableFootholdsAreSafeAndCoverTheSeenGround) {
+  ExpectSafeAndCovering({1u, 2u, 4u, 5u, 6u}, NeighborhoodSample::kIndexOrder, 0.75);
+}
+
+// The image-lattice sample (measured on seeds 1-12: coverage 0.806-0.849, precision 1.000 but
+// seed 7's 0.989, 86-94 stable footholds a seed) covers more of the ground on every seed tested
+// here than the default's 0.760-0.819.
+TEST(PipelineTruth, TheImageLatticeSampleIsSafeAndCoversMore) {
+  ExpectSafeAndCovering({1u, 4u, 6u}, NeighborhoodSample::kImageLattice, 0.80);
 }
 
 }  // namespace

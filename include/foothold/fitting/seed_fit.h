@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -20,11 +21,31 @@ namespace foothold {
 struct SeedFit {
   /// The seed (m, cloud frame W): the neighborhood's centre.
   Eigen::Vector3d seed_W = Eigen::Vector3d::Zero();
-  /// The number of valid cloud points in N(seed_W, radius_m), before FitOptions::max_points.
+  /// The number of valid cloud points in N(seed_W, radius_m), before FitOptions::max_points
+  /// (estimated with NeighborhoodSample::kImageLattice: NeighborhoodIndex::RadiusSample).
   std::size_t num_points = 0;
   /// The fit and its validation.
   PatchFit fit;
 };
+
+/// Which of a neighborhood's points SeedFitOptions::neighborhood_max_points keeps.
+enum class NeighborhoodSample {
+  /// The whole neighborhood is gathered and its points floor(i n / m), i = 0 .. m - 1, in index
+  /// order are kept (the default).
+  kIndexOrder,
+  /// NeighborhoodIndex::RadiusSample: on an image window only a lattice of the window's pixels
+  /// is read (every s-th row and column), and floor(i L / m) of its L hits kept; on a k-d tree
+  /// the same as kIndexOrder. The fit stage reads a fraction of each window (on the scene at 300
+  /// seeds the fits take about 15% less time), the sample is even over the image, and
+  /// SeedFit::num_points is then an estimate (RadiusSample).
+  kImageLattice,
+};
+
+/// "index_order" or "image_lattice".
+std::string_view ToString(NeighborhoodSample sample);
+/// @throws std::invalid_argument naming `field` for an unknown name.
+NeighborhoodSample NeighborhoodSampleFromString(std::string_view name,
+                                                std::string_view field = "neighborhood_sample");
 
 /// How FitAtSeeds runs.
 struct SeedFitOptions {
@@ -39,6 +60,8 @@ struct SeedFitOptions {
   /// exact residual and the coverage are linear in the points and dominate the cost of a dense
   /// neighborhood; the pipeline uses this.
   int neighborhood_max_points = 0;
+  /// Which points neighborhood_max_points keeps.
+  NeighborhoodSample neighborhood_sample = NeighborhoodSample::kIndexOrder;
   /// Worker threads, >= 0; 0: std::thread::hardware_concurrency(). Every seed is fitted on its
   /// own, so the result does not depend on the number of threads (bit for bit).
   int threads = 1;

@@ -13,6 +13,7 @@
 
 #include "foothold/contact/contact_analysis.h"
 #include "foothold/fitting/fit_options.h"
+#include "foothold/fitting/seed_fit.h"
 #include "foothold/map/score.h"
 
 namespace foothold {
@@ -75,6 +76,14 @@ struct PipelineOptions {
   /// The neighborhood radius r (m), >= 0; 0: NeighborhoodRadiusForFootprint(foot's footprint
   /// radius), 1.1 times it (0.123 m for a 0.20 x 0.10 m sole).
   double radius_m = 0.0;
+  /// Which points of each neighborhood the fit keeps (seed_fit.h): kIndexOrder (the default)
+  /// gathers the whole neighborhood and keeps every floor(i n / fit.max_points)-th point;
+  /// kImageLattice reads only a lattice of an image window's pixels (fits about 15% faster on
+  /// the scene; a different sample, so different maps: on the scene's seeds 1-12 it covered
+  /// 0.81-0.85 of the seen ground against 0.76-0.82, all stable footholds but seed 7's one truly
+  /// safe, while on-demand plans there found a different, sparser set of footholds near the
+  /// start; docs/pipeline.md).
+  NeighborhoodSample neighborhood_sample = NeighborhoodSample::kIndexOrder;
   /// The fit and its validation (fit_options.h). Its viewpoint_W is replaced by `viewpoint_W`
   /// below, or by the cloud's sensor origin.
   FitOptions fit = DefaultPipelineFitOptions();
