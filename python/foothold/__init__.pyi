@@ -275,6 +275,8 @@ class CoverageOptions:
     target_cells: int
     inside_threshold: float
     outside_threshold: float
+    ball_center_W: Optional[_F64]
+    ball_radius_m: float
 
 class FitOptions:
     def __init__(self) -> None: ...
@@ -366,6 +368,7 @@ class CoverageResult:
     cells: int
     good_cells: int
     empty_outside_cells: int
+    unreachable_cells: int
     cell_size_m: float
     expected_per_cell: float
 

@@ -83,7 +83,13 @@ void BindOptions(py::module_& m) {
       .def_readwrite("target_cells", &CoverageOptions::target_cells,
                      "Cells over the boundary's bounding box when cell_size_m is 0 (50).")
       .def_readwrite("inside_threshold", &CoverageOptions::inside_threshold, "t_i / n_e (0.5).")
-      .def_readwrite("outside_threshold", &CoverageOptions::outside_threshold, "t_o / n_e (0.5).");
+      .def_readwrite("outside_threshold", &CoverageOptions::outside_threshold, "t_o / n_e (0.5).")
+      .def_readwrite("ball_center_W", &CoverageOptions::ball_center_W,
+                     "The centre (m, world) of the ball the points were gathered in, or None: "
+                     "an empty cell beyond the ball's reach is then not a hole (C++ coverage.h, "
+                     "rule 7; fit_at_seeds sets it to each seed).")
+      .def_readwrite("ball_radius_m", &CoverageOptions::ball_radius_m,
+                     "The ball's radius (m), finite and >= 0, with ball_center_W.");
 
   py::class_<FitOptions>(m, "FitOptions",
                          "Options of fit_surface and fit_patch (C++ FitOptions: every tolerance "
@@ -211,6 +217,7 @@ void BindResults(py::module_& m) {
       .def_readonly("cells", &CoverageResult::cells)
       .def_readonly("good_cells", &CoverageResult::good_cells)
       .def_readonly("empty_outside_cells", &CoverageResult::empty_outside_cells)
+      .def_readonly("unreachable_cells", &CoverageResult::unreachable_cells)
       .def_readonly("cell_size_m", &CoverageResult::cell_size_m)
       .def_readonly("expected_per_cell", &CoverageResult::expected_per_cell);
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,12 @@ void Validate(const CoverageOptions& o) {
                "CoverageOptions.inside_threshold", o.inside_threshold, "must be finite and >= 0");
   RequireValue(std::isfinite(o.outside_threshold) && o.outside_threshold >= 0.0,
                "CoverageOptions.outside_threshold", o.outside_threshold, "must be finite and >= 0");
+  if (o.ball_center_W.has_value()) {
+    RequireValue(o.ball_center_W->allFinite(), "CoverageOptions.ball_center_W",
+                 o.ball_center_W->transpose(), "must be finite (m)");
+    RequireValue(std::isfinite(o.ball_radius_m) && o.ball_radius_m >= 0.0,
+                 "CoverageOptions.ball_radius_m", o.ball_radius_m, "must be finite and >= 0 (m)");
+  }
 }
 
 }  // namespace
@@ -84,6 +91,12 @@ CoverageResult ComputeCoverage(const Patch& patch, std::span<const Eigen::Vector
     }
   }
 
+  // Rule 7: the ball's centre in the local xy plane.
+  const std::optional<Eigen::Vector2d> ball_L =
+      options.ball_center_W.has_value()
+          ? std::optional<Eigen::Vector2d>((R.transpose() * (*options.ball_center_W - t)).head<2>())
+          : std::nullopt;
+  const double ball_r2 = options.ball_radius_m * options.ball_radius_m;
   CoverageResult result;
   result.cell_size_m = w;
   const double cell_area = w * w;
@@ -101,8 +114,15 @@ CoverageResult ComputeCoverage(const Patch& patch, std::span<const Eigen::Vector
       const int ic = inside_count[c];
       const int oc = outside_count[c];
       ++result.cells;
-      if (ic >= std::lround(a_in * t_in) && oc <= std::lround(a_out * t_out)) ++result.good_cells;
+      const bool good = ic >= std::lround(a_in * t_in) && oc <= std::lround(a_out * t_out);
+      if (good) ++result.good_cells;
       if (overlap <= 0.0 && ic == 0 && oc == 0) ++result.empty_outside_cells;
+      if (!good && ball_L.has_value() && ic == 0 && oc == 0) {
+        // The cell's nearest point to the ball's centre, farther than r: unreachable.
+        const double gx = std::max({lo.x() - ball_L->x(), 0.0, ball_L->x() - hi.x()});
+        const double gy = std::max({lo.y() - ball_L->y(), 0.0, ball_L->y() - hi.y()});
+        if (gx * gx + gy * gy > ball_r2) ++result.unreachable_cells;
+      }
     }
   }
   std::sort(far_cells.begin(), far_cells.end());
@@ -114,7 +134,7 @@ CoverageResult ComputeCoverage(const Patch& patch, std::span<const Eigen::Vector
     if (static_cast<long>(b - a) <= far_limit) ++result.good_cells;
     a = b;
   }
-  const int denominator = result.cells - result.empty_outside_cells;
+  const int denominator = result.cells - result.empty_outside_cells - result.unreachable_cells;
   result.coverage = denominator > 0
                         ? static_cast<double>(result.good_cells - result.empty_outside_cells) /
                               static_cast<double>(denominator)

@@ -63,7 +63,12 @@ SeedFit FitAtSeed(const PointCloud& cloud, const NeighborhoodIndex& index,
   SeedFit out;
   out.seed_W = seed_W;
   out.num_points = n;
-  out.fit = FitPatch(points_W, options.fit);
+  // The coverage test knows the ball (CoverageOptions rule 7): its empty cells beyond the
+  // ball's reach are the neighborhood's shape, not holes.
+  FitOptions fit = options.fit;
+  fit.coverage.ball_center_W = seed_W;
+  fit.coverage.ball_radius_m = options.radius_m;
+  out.fit = FitPatch(points_W, fit);
   return out;
 }
 

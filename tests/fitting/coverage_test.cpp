@@ -4,14 +4,17 @@
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <optional>
 #include <random>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 #include <gtest/gtest.h>
 
 #include "fitting/cell_overlap.h"
 #include "support/random_patch.h"
+#include "support/thrown_message.h"
 
 namespace foothold {
 namespace {
@@ -41,8 +44,12 @@ std::vector<Eigen::Vector3d> UniformPoints(const Patch& patch, int n, std::mt199
 }
 
 // The test written out literally: every cell of the box enlarged to hold all points.
+// With a ball (its centre's local xy and radius), an empty bad cell wholly beyond its reach is
+// left out (rule 7).
 std::pair<int, int> ReferenceCounts(const Patch& patch, const std::vector<Eigen::Vector3d>& p_W,
-                                    double w, double t_in_factor, double t_out_factor) {
+                                    double w, double t_in_factor, double t_out_factor,
+                                    const std::optional<Eigen::Vector2d>& ball_L = std::nullopt,
+                                    double ball_r = 0.0) {
   auto [lo, hi] = patch.boundary().BoundingBox();
   std::vector<Eigen::Vector2d> u;
   for (const Eigen::Vector3d& p : p_W) {
@@ -68,10 +75,16 @@ std::pair<int, int> ReferenceCounts(const Patch& patch, const std::vector<Eigen:
       const int ic = it == counts.end() ? 0 : it->second.first;
       const int oc = it == counts.end() ? 0 : it->second.second;
       if (overlap <= 0.0 && ic == 0 && oc == 0) continue;  // e_o
-      ++usable;
       const double ai = std::min(overlap / (w * w), 1.0);
-      good += ic >= std::lround(ai * t_in_factor * ne) &&
-              oc <= std::lround((1 - ai) * t_out_factor * ne);
+      const bool is_good = ic >= std::lround(ai * t_in_factor * ne) &&
+                           oc <= std::lround((1 - ai) * t_out_factor * ne);
+      if (ball_L.has_value() && !is_good && ic == 0 && oc == 0) {
+        // The nearest point of the cell to the centre, found by clamping.
+        const Eigen::Vector2d nearest = ball_L->cwiseMax(c0).cwiseMin(c0 + Eigen::Vector2d(w, w));
+        if ((nearest - *ball_L).norm() > ball_r) continue;  // u
+      }
+      ++usable;
+      good += is_good;
     }
   }
   return {good, usable};
@@ -179,6 +192,77 @@ TEST(Coverage, CurvedPatchesUseTheLocalXyPlane) {
   EXPECT_GT(Coverage(sphere, p), 0.85);
 }
 
+// A rectangle that bounds a disc of points (a cylinder patch on a ball's points) has four empty
+// corners beyond the ball: holes to the original test, the neighborhood's shape with the ball.
+TEST(Coverage, CellsBeyondTheBallAreNotHolesButHolesWithinItAre) {
+  std::mt19937_64 rng(6);
+  for (int trial = 0; trial < 20; ++trial) {
+    const double r = 0.1 + 0.005 * trial;
+    const Patch patch(SurfaceType::kPlane, Eigen::Vector2d::Zero(), Boundary::Rectangle(r, r),
+                      RandomPoseInBox(rng, 2.0, Eigen::Vector3d::Ones()));
+    const auto in_disc = [&](const Eigen::Vector2d& v) { return v.norm() <= r; };
+    // The ball's centre 1 cm above the patch plane at the disc's centre.
+    CoverageOptions ball;
+    ball.ball_center_W = patch.pose().ToWorld(Eigen::Vector3d(0, 0, 0.01));
+    ball.ball_radius_m = r;
+    const std::vector<Eigen::Vector3d> disc = UniformPoints(patch, 400, rng, in_disc);
+    const CoverageResult plain = ComputeCoverage(patch, disc);
+    const CoverageResult with_ball = ComputeCoverage(patch, disc, ball);
+    // About pi / 4 of the cells hold points without the ball (0.69-0.80 with the grid's phase).
+    EXPECT_LT(plain.coverage, 0.82) << trial;
+    EXPECT_EQ(plain.unreachable_cells, 0);
+    EXPECT_GE(with_ball.coverage, 0.84) << trial;
+    EXPECT_GE(with_ball.coverage - plain.coverage, 0.08) << trial;
+    EXPECT_GT(with_ball.unreachable_cells, 0);
+    // A hole inside the ball's reach (a third of the disc) still counts.
+    const std::vector<Eigen::Vector3d> holed = UniformPoints(
+        patch, 400, rng, [&](const Eigen::Vector2d& v) { return in_disc(v) && v.x() < 0.3 * r; });
+    EXPECT_LT(ComputeCoverage(patch, holed, ball).coverage, 0.75) << trial;
+  }
+}
+
+TEST(Coverage, TheBallMatchesTheLiteralRuleAndNeverLowersTheCoverage) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-0.6, 0.6);
+  std::uniform_real_distribution<double> radius(0.05, 0.8);
+  int raised = 0;
+  for (BoundaryType type : kTypes) {
+    for (int trial = 0; trial < 20; ++trial) {
+      const Patch patch(SurfaceType::kPlane, Eigen::Vector2d::Zero(), RandomBoundary(type, rng),
+                        RandomPoseInBox(rng, 2.0, Eigen::Vector3d::Ones()));
+      // The ball's centre over a point of the boundary (so that its points exist).
+      const Eigen::Vector2d centre_L =
+          patch.pose()
+              .ToLocal(UniformPoints(patch, 1, rng, [](const Eigen::Vector2d&) { return true; })[0])
+              .head<2>();
+      const double r = radius(rng);
+      // Points within the ball's reach of the centre, over part of the boundary.
+      const std::vector<Eigen::Vector3d> p =
+          UniformPoints(patch, 100 + 20 * trial, rng, [&](const Eigen::Vector2d& v) {
+            return (v - centre_L).norm() <= r || (trial % 3 == 0 && v.y() < 0.0);
+          });
+      CoverageOptions options;
+      options.target_cells = 20 + 5 * trial;
+      const CoverageResult plain = ComputeCoverage(patch, p, options);
+      options.ball_center_W =
+          patch.pose().ToWorld(Eigen::Vector3d(centre_L.x(), centre_L.y(), u(rng)));
+      options.ball_radius_m = r;
+      const CoverageResult with_ball = ComputeCoverage(patch, p, options);
+      const auto [good, usable] =
+          ReferenceCounts(patch, p, with_ball.cell_size_m, 0.5, 0.5, centre_L, r);
+      EXPECT_EQ(with_ball.good_cells - with_ball.empty_outside_cells, good)
+          << ToString(type) << " trial " << trial;
+      EXPECT_EQ(with_ball.cells - with_ball.empty_outside_cells - with_ball.unreachable_cells,
+                usable)
+          << ToString(type) << " trial " << trial;
+      EXPECT_DOUBLE_EQ(with_ball.coverage, static_cast<double>(good) / usable);
+      EXPECT_GE(with_ball.coverage, plain.coverage) << ToString(type) << " trial " << trial;
+      raised += with_ball.coverage > plain.coverage;
+    }
+  }
+  EXPECT_GT(raised, 20);  // the rule is exercised, not vacuous
+}
+
 TEST(Coverage, BadInputsThrow) {
   const Patch patch(SurfaceType::kPlane, Eigen::Vector2d::Zero(), Boundary::Circle(0.1), Pose());
   const std::vector<Eigen::Vector3d> one = {Eigen::Vector3d::Zero()};
@@ -203,6 +287,21 @@ TEST(Coverage, BadInputsThrow) {
   o = {};
   o.cell_size_m = 1e-6;  // 4e10 cells
   EXPECT_THROW(Coverage(patch, one, o), std::invalid_argument);
+  o = {};
+  o.ball_center_W = Eigen::Vector3d(0, std::nan(""), 0);
+  EXPECT_NE(test::ThrownMessage<std::invalid_argument>([&] {
+              Coverage(patch, one, o);
+            }).find("ball_center_W"),
+            std::string::npos);
+  o.ball_center_W = Eigen::Vector3d::Zero();
+  for (const double bad : {-0.1, std::numeric_limits<double>::infinity(), std::nan("")}) {
+    o.ball_radius_m = bad;
+    EXPECT_NE(test::ThrownMessage<std::invalid_argument>([&] {
+                Coverage(patch, one, o);
+              }).find("ball_radius_m"),
+              std::string::npos)
+        << bad;
+  }
 }
 
 }  // namespace

@@ -37,6 +37,17 @@ std::vector<Eigen::Vector3d> BruteNeighborhood(const PointCloud& cloud, const Ei
   return out;
 }
 
+// The fit options FitAtSeed gives FitPatch at a seed: the coverage test knows the ball.
+FitOptions AtSeed(const FitOptions& fit, const Eigen::Vector3d& seed_W, double radius_m) {
+  FitOptions at = fit;
+  at.coverage.ball_center_W = seed_W;
+  at.coverage.ball_radius_m = radius_m;
+  return at;
+}
+
+// Equal, or both NaN (a test not reached).
+bool Same(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
+
 TEST(FitAtSeeds, EachSeedIsFitPatchOnItsNeighborhood) {
   const PointCloud cloud = SceneCloud();
   const NeighborhoodIndex index(cloud);
@@ -56,7 +67,8 @@ TEST(FitAtSeeds, EachSeedIsFitPatchOnItsNeighborhood) {
   for (std::size_t s = 0; s < seeds_W.size(); ++s) {
     const std::vector<Eigen::Vector3d> points =
         BruteNeighborhood(cloud, seeds_W[s], options.radius_m);
-    const PatchFit expected = FitPatch(points, options.fit);
+    const PatchFit expected = FitPatch(points, AtSeed(options.fit, seeds_W[s], options.radius_m));
+    EXPECT_TRUE(Same(fits[s].fit.coverage, expected.coverage)) << s;
     EXPECT_EQ(fits[s].seed_W, seeds_W[s]);
     EXPECT_EQ(fits[s].num_points, points.size());
     EXPECT_EQ(fits[s].fit.rejection, expected.rejection) << s;
@@ -112,8 +124,10 @@ TEST(FitAtSeeds, EachNeighborhoodSampleIsFitPatchOnItsPoints) {
           for (std::size_t i = 0; i < m; ++i) points.push_back(all[i * n / m]);
         }
         ASSERT_LE(points.size(), 24u);
-        const PatchFit expected = FitPatch(points, options.fit);
+        const PatchFit expected =
+            FitPatch(points, AtSeed(options.fit, seeds_W[s], options.radius_m));
         const SeedFit& fit = by_sample.back()[s];
+        EXPECT_TRUE(Same(fit.fit.coverage, expected.coverage)) << s;
         EXPECT_EQ(fit.num_points, n) << s;
         EXPECT_EQ(fit.fit.rejection, expected.rejection) << s;
         ASSERT_EQ(fit.fit.patch.has_value(), expected.patch.has_value()) << s;
@@ -126,10 +140,8 @@ TEST(FitAtSeeds, EachNeighborhoodSampleIsFitPatchOnItsPoints) {
     if (index == &tree) {
       for (std::size_t s = 0; s < seeds_W.size(); ++s) {
         EXPECT_EQ(by_sample[0][s].num_points, by_sample[1][s].num_points);
-        // Equal, or both NaN (a test not reached).
-        const auto same = [](double a, double b) { return a == b || (a != a && b != b); };
-        EXPECT_TRUE(same(by_sample[0][s].fit.coverage, by_sample[1][s].fit.coverage)) << s;
-        EXPECT_TRUE(same(by_sample[0][s].fit.rms_distance_m, by_sample[1][s].fit.rms_distance_m))
+        EXPECT_TRUE(Same(by_sample[0][s].fit.coverage, by_sample[1][s].fit.coverage)) << s;
+        EXPECT_TRUE(Same(by_sample[0][s].fit.rms_distance_m, by_sample[1][s].fit.rms_distance_m))
             << s;
         EXPECT_EQ(by_sample[0][s].fit.rejection, by_sample[1][s].fit.rejection) << s;
       }

@@ -2,9 +2,11 @@
 // validation and footprint checks) on several noise seeds of the built-in scene, judged against
 // the scene's truth (scene/truth_evaluation.h): the stable footholds are truly safe and cover the
 // seen up-facing ground. Measured at 300 seeds on noise seeds 1-7, 9 and 11 (docs/pipeline.md):
-// precision 1.000 on all but seed 7 (0.988; 762 of 763 stable footholds truly safe), coverage
-// 0.809, 0.819, 0.769, 0.760, 0.803, 0.760, 0.781, 0.789, 0.813. Seeds 5 and 6 each had a sole
-// corner over the hidden far flank of a rock before the footprint's shadow rule.
+// precision 1.000 on all but seed 7 (0.989; 787 of 788 stable footholds truly safe), coverage
+// 0.809, 0.844, 0.786, 0.790, 0.829, 0.777, 0.781, 0.789, 0.826 (before the coverage test knew
+// the neighborhood's ball: 0.809, 0.819, 0.769, 0.760, 0.803, 0.760, 0.781, 0.789, 0.813). Seeds
+// 5 and 6 each had a sole corner over the hidden far flank of a rock before the footprint's
+// shadow rule.
 #include <initializer_list>
 #include <memory>
 
@@ -53,9 +55,9 @@ TEST(PipelineTruth, StableFootholdsAreSafeAndCoverTheSeenGround) {
   ExpectSafeAndCovering({1u, 2u, 4u, 5u, 6u}, NeighborhoodSample::kIndexOrder, 0.75);
 }
 
-// The image-lattice sample (measured on seeds 1-12: coverage 0.806-0.849, precision 1.000 but
-// seed 7's 0.989, 86-94 stable footholds a seed) covers more of the ground on every seed tested
-// here than the default's 0.760-0.819.
+// The image-lattice sample (measured on seeds 1-12: coverage 0.812-0.854, precision 1.000 but
+// seed 7's 0.989, 90-97 stable footholds a seed) covers more of the ground on every seed tested
+// here than the default sample (seeds 1, 4, 6: 0.825, 0.831, 0.847 against 0.809, 0.790, 0.777).
 TEST(PipelineTruth, TheImageLatticeSampleIsSafeAndCoversMore) {
   ExpectSafeAndCovering({1u, 4u, 6u}, NeighborhoodSample::kImageLattice, 0.80);
 }

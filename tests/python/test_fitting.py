@@ -98,6 +98,20 @@ def test_fit_surface_and_coverage():
     patch = foothold.fit_patch(points).patch
     coverage = foothold.compute_coverage(patch, points)
     assert 0.75 <= coverage.coverage <= 1 and coverage.cells > 0
+    # Points of a ball over the patch's middle: told the ball, the coverage leaves the empty
+    # cells beyond its reach out (not holes) and is higher.
+    centre = np.asarray(patch.pose.t)
+    reach = 0.6 * np.max(np.linalg.norm(points - centre, axis=1))
+    near = points[np.linalg.norm(points - centre, axis=1) <= reach]
+    options = foothold.CoverageOptions()
+    options.ball_center_W = centre
+    options.ball_radius_m = reach
+    plain = foothold.compute_coverage(patch, near)
+    told = foothold.compute_coverage(patch, near, options)
+    assert told.unreachable_cells > 0 and told.coverage > plain.coverage
+    options.ball_radius_m = -1.0
+    with pytest.raises(ValueError, match="ball_radius_m"):
+        foothold.compute_coverage(patch, points, options)
 
 
 def test_neighborhoods_match_brute_force_and_seeds_are_spread():

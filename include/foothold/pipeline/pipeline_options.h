@@ -80,9 +80,9 @@ struct PipelineOptions {
   /// gathers the whole neighborhood and keeps every floor(i n / fit.max_points)-th point;
   /// kImageLattice reads only a lattice of an image window's pixels (fits about 15% faster on
   /// the scene; a different sample, so different maps: on the scene's seeds 1-12 it covered
-  /// 0.81-0.85 of the seen ground against 0.76-0.82, all stable footholds but seed 7's one truly
-  /// safe, while on-demand plans there found a different, sparser set of footholds near the
-  /// start; docs/pipeline.md).
+  /// 0.812-0.854 of the seen ground against the default's 0.777-0.844, every stable foothold but
+  /// seed 7's one truly safe, while the on-demand plans from the scene's usual start found no
+  /// way past the first step: docs/pipeline.md).
   NeighborhoodSample neighborhood_sample = NeighborhoodSample::kIndexOrder;
   /// The fit and its validation (fit_options.h). Its viewpoint_W is replaced by `viewpoint_W`
   /// below, or by the cloud's sensor origin.
