@@ -7,7 +7,7 @@
 // found (processor time, std::clock: on a loaded machine the wall clock also counts waiting);
 // peer_ms is the peer, a nanoflann k-d tree of the same frame built after each one, and per_peer
 // the frame's time in peer builds; BM_PipelineMaxPoints varies FitOptions::max_points at 300 seeds
-// on the scene.
+// on the scene, BM_PipelineNeighborhoodSample the neighborhood sample.
 //
 //   ./build/benchmarks/pipeline_benchmark [--benchmark_filter=...]
 //
@@ -131,6 +131,22 @@ BENCHMARK(BM_Pipeline)
     ->Args({0, 300})
     ->Args({1, 100})
     ->Args({1, 300})
+    ->Unit(benchmark::kMillisecond);
+
+// The neighborhood sample (PipelineOptions::neighborhood_sample): 0 kIndexOrder (the default),
+// 1 kImageLattice, at 300 seeds on the scene.
+void BM_PipelineNeighborhoodSample(benchmark::State& state) {
+  PipelineOptions options;
+  options.seed_count = 300;
+  options.threads = 1;
+  options.neighborhood_sample =
+      state.range(0) == 1 ? NeighborhoodSample::kImageLattice : NeighborhoodSample::kIndexOrder;
+  RunFrames(state, SceneCloud(), options);
+}
+BENCHMARK(BM_PipelineNeighborhoodSample)
+    ->ArgName("lattice")
+    ->Arg(0)
+    ->Arg(1)
     ->Unit(benchmark::kMillisecond);
 
 void BM_PipelineMaxPoints(benchmark::State& state) {
