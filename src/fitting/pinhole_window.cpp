@@ -396,7 +396,10 @@ int PinholeWindow::Scan(const Eigen::Vector3d& center, double radius_m, const Fl
             std::sqrt(static_cast<double>(pixels) / (kSamplePixelsPerPoint * max_points)));
         stride = static_cast<int>(std::clamp(s, 1.0, 64.0));
       }
-      out->reserve(out->size() + pixels / static_cast<std::size_t>(stride * stride) + 1);
+      const auto lattice = [stride](int lo, int hi) {
+        return static_cast<std::size_t>((hi - lo) / stride + 1);
+      };
+      out->reserve(out->size() + lattice(r0, r1) * lattice(c0, c1));
       if constexpr (kOverBox) over_box->reserve(over_box->size() + pixels);
     }
     const FloatBand band = MakeFloatBand(center, r, r2);
@@ -404,11 +407,11 @@ int PinholeWindow::Scan(const Eigen::Vector3d& center, double radius_m, const Fl
     const float cx = static_cast<float>(c.x()), cy = static_cast<float>(c.y());
     const float cz = static_cast<float>(c.z());
     // The lattice: rows and columns that are multiples of the stride (of the image, so that a
-    // sample does not shift with the window).
-    const auto on_lattice = [stride](int v) { return (v + stride - 1) / stride * stride; };
-    for (int row = on_lattice(r0); row <= r1; row += stride) {
+    // sample does not shift with the window). Each lattice row's pixels are classified in full
+    // (the vectorized loop), and only its lattice columns appended.
+    for (int row = (r0 + stride - 1) / stride * stride; row <= r1; row += stride) {
       const std::size_t base = static_cast<std::size_t>(row) * static_cast<std::size_t>(width_);
-      for (int start = on_lattice(c0); start <= c1; start += kChunk) {
+      for (int start = c0; start <= c1; start += kChunk) {
         const int end = std::min(c1 + 1, start + kChunk);
         const std::size_t from = base + static_cast<std::size_t>(start);
         const int length = end - start;
@@ -447,8 +450,13 @@ int PinholeWindow::Scan(const Eigen::Vector3d& center, double radius_m, const Fl
   if (!exceptions_.empty()) {
     const std::size_t middle = out->size();
     const std::size_t middle_over = kOverBox ? over_box->size() : 0;
+    const auto columns = static_cast<std::size_t>(width_);
+    const auto step = static_cast<std::size_t>(stride);
     for (std::size_t k = 0; k < exceptions_.size(); ++k) {
       const Eigen::Vector3f& p = exception_points_[k];
+      // On a lattice, only the exceptions at its pixels (so that every hit stands for s^2).
+      const std::size_t i = exceptions_[k];
+      if (stride > 1 && ((i % columns) % step != 0 || (i / columns) % step != 0)) continue;
       if (!WithinRadius(p, center, r2)) continue;
       out->push_back(exceptions_[k]);
       if constexpr (kOverBox) {

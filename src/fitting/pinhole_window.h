@@ -53,9 +53,10 @@ class PinholeWindow {
   void Radius(const Eigen::Vector3d& center, double radius_m, std::vector<std::size_t>* out) const;
 
   /// A sample of Radius's hits into `out`, increasing: those at the pixels whose column and row
-  /// are multiples of a stride s >= 1 (the largest with at least kSamplePixelsPerPoint x
-  /// max_points x s^2 pixels in the window), and every exception point of the ball; when that
-  /// lattice holds fewer than max_points hits, every hit (s = 1). Returns s.
+  /// are multiples of a stride s (the largest in [1, 64] with at least kSamplePixelsPerPoint x
+  /// max_points x s^2 pixels in the window), the exception points among them included; when
+  /// that lattice holds fewer than max_points hits, every hit (s = 1). Returns s. The lattice
+  /// rows are read in full (their pixels classified by the vectorized loop), the other rows not.
   int RadiusSample(const Eigen::Vector3d& center, double radius_m, std::size_t max_points,
                    std::vector<std::size_t>* out) const;
 

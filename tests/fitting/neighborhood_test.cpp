@@ -462,44 +462,55 @@ TEST(NeighborhoodIndex, RadiusSampleIsEveryKthPointOfTheBallOnAKdTree) {
 }
 
 TEST(NeighborhoodIndex, RadiusSampleIsEveryKthLatticePointOfTheBallOnAnImage) {
-  // With (0, 0, 0) returns, which the window keeps off its pixels: the lattice holds them all.
-  PointCloud cloud = SimulatedCloud(4);
-  for (std::size_t i = 0; i < cloud.points.size(); i += 1009) cloud.points[i].setZero();
-  const NeighborhoodIndex window(cloud);
-  ASSERT_EQ(window.method(), NeighborhoodSearch::kImageWindow);
+  // Points off the camera model, which the window keeps off its pixels: (0, 0, 0) returns spread
+  // over the image, and a cluster (every other pixel of a 40 x 40 block moved 1 cm sideways).
+  PointCloud zeros = SimulatedCloud(4);
+  for (std::size_t i = 0; i < zeros.points.size(); i += 1009) zeros.points[i].setZero();
+  PointCloud moved = SimulatedCloud(4);
+  std::vector<Eigen::Vector3d> block_centres;
+  for (std::uint32_t row = 100; row < 140; ++row) {
+    for (std::uint32_t col = 150; col < 190; ++col) {
+      Eigen::Vector3f& p = moved.points[row * moved.width + col];
+      if (!p.allFinite()) continue;
+      if ((row + col) % 2 == 0) p.x() += 0.01f;
+      if (row % 8 == 0 && col % 8 == 0) block_centres.push_back(p.cast<double>());
+    }
+  }
+  ASSERT_GT(block_centres.size(), 5u);
   std::mt19937_64 rng(22);
   std::uniform_real_distribution<double> radius(0.02, 0.3);
   std::vector<std::size_t> sample;
   int strided = 0;
   int every_pixel = 0;
-  std::vector<Eigen::Vector3d> centres = QueryCentres(cloud, 150, rng);
-  centres.push_back(Eigen::Vector3d::Zero());  // the zero returns
-  for (const Eigen::Vector3d& c : centres) {
-    const double r = radius(rng);
-    const std::size_t max_points = centres.size() % 2 == 0 ? 256 : 64;
-    const std::size_t n = window.RadiusSample(c, r, max_points, &sample);
-    const std::vector<std::size_t> ball = BruteForce(cloud, c, r);
-    ASSERT_EQ(sample.size(), std::min(ball.size(), max_points)) << c.transpose() << " r " << r;
-    // Some stride s explains the sample and the count: the lattice hits' every k-th, with the
-    // zero returns (exceptions to the camera model) among them, and n = their number s^2.
-    bool explained = false;
-    for (std::size_t s = 1; s <= 64 && !explained; ++s) {
-      std::vector<std::size_t> lattice = LatticeOf(cloud, ball, s);
-      for (const std::size_t i : ball) {
-        if (cloud.points[i].isZero() && !std::binary_search(lattice.begin(), lattice.end(), i)) {
-          lattice.insert(std::upper_bound(lattice.begin(), lattice.end(), i), i);
+  for (const PointCloud* cloud : {&zeros, &moved}) {
+    const NeighborhoodIndex window(*cloud);
+    ASSERT_EQ(window.method(), NeighborhoodSearch::kImageWindow);
+    std::vector<Eigen::Vector3d> centres = QueryCentres(*cloud, 120, rng);
+    centres.push_back(Eigen::Vector3d::Zero());  // the zero returns
+    if (cloud == &moved) centres.insert(centres.end(), block_centres.begin(), block_centres.end());
+    for (std::size_t q = 0; q < centres.size(); ++q) {
+      const Eigen::Vector3d& c = centres[q];
+      const double r = q % 5 == 0 ? 0.123 : radius(rng);
+      const std::size_t max_points = q % 2 == 0 ? 256 : 64;
+      const std::size_t n = window.RadiusSample(c, r, max_points, &sample);
+      const std::vector<std::size_t> ball = BruteForce(*cloud, c, r);
+      ASSERT_EQ(sample.size(), std::min(ball.size(), max_points)) << c.transpose() << " r " << r;
+      // Some stride s explains the sample and the count: every k-th of the ball's points at the
+      // lattice's pixels (points off the model by their pixel too), and n = their number s^2.
+      bool explained = false;
+      for (std::size_t s = 1; s <= 64 && !explained; ++s) {
+        const std::vector<std::size_t> lattice = LatticeOf(*cloud, ball, s);
+        if (s > 1 && lattice.size() < max_points) continue;  // RadiusSample reads every pixel
+        if (n == lattice.size() * s * s && sample == EveryKth(lattice, max_points)) {
+          explained = true;
+          (s > 1 ? strided : every_pixel) += 1;
         }
       }
-      if (s > 1 && lattice.size() < max_points) continue;  // RadiusSample reads every pixel then
-      if (n == lattice.size() * s * s && sample == EveryKth(lattice, max_points)) {
-        explained = true;
-        (s > 1 ? strided : every_pixel) += 1;
-      }
+      EXPECT_TRUE(explained) << c.transpose() << " r " << r << " n " << n;
     }
-    EXPECT_TRUE(explained) << c.transpose() << " r " << r << " n " << n;
   }
   // Both kinds were seen: dense balls read on a lattice, small or thin ones on every pixel.
-  EXPECT_GT(strided, 20);
+  EXPECT_GT(strided, 40);
   EXPECT_GT(every_pixel, 20);
 }
 

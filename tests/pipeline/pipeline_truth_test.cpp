@@ -9,6 +9,7 @@
 // shadow rule.
 #include <initializer_list>
 #include <memory>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -20,9 +21,11 @@
 namespace foothold {
 namespace {
 
-// The truth test on `seeds` with the defaults, but for the neighborhood sample.
-void ExpectSafeAndCovering(std::initializer_list<std::uint64_t> seeds, NeighborhoodSample sample,
-                           double min_coverage) {
+// The truth test on `seeds` with the defaults, but for the neighborhood sample; returns each
+// seed's coverage.
+std::vector<double> ExpectSafeAndCovering(std::initializer_list<std::uint64_t> seeds,
+                                          NeighborhoodSample sample, double min_coverage) {
+  std::vector<double> coverages;
   const std::unique_ptr<Foot> foot = ParseFoot("rect:0.20x0.10");
   std::size_t stable = 0, safe = 0;
   for (const std::uint64_t seed : seeds) {
@@ -43,12 +46,14 @@ void ExpectSafeAndCovering(std::initializer_list<std::uint64_t> seeds, Neighborh
     std::cout << "seed " << seed << ": " << claims.size() << " footholds, " << e.stable
               << " stable, " << e.stable_safe << " truly safe, coverage " << e.coverage << "\n";
     EXPECT_GE(e.coverage, min_coverage);
+    coverages.push_back(e.coverage);
     EXPECT_GE(e.stable, 60u);
     EXPECT_GE(e.precision, 0.99);
     stable += e.stable;
     safe += e.stable_safe;
   }
   EXPECT_GE(static_cast<double>(safe) / static_cast<double>(stable), 0.99);
+  return coverages;
 }
 
 TEST(PipelineTruth, StableFootholdsAreSafeAndCoverTheSeenGround) {
@@ -59,7 +64,12 @@ TEST(PipelineTruth, StableFootholdsAreSafeAndCoverTheSeenGround) {
 // seed 7's 0.989, 90-97 stable footholds a seed) covers more of the ground on every seed tested
 // here than the default sample (seeds 1, 4, 6: 0.825, 0.831, 0.847 against 0.809, 0.790, 0.777).
 TEST(PipelineTruth, TheImageLatticeSampleIsSafeAndCoversMore) {
-  ExpectSafeAndCovering({1u, 4u, 6u}, NeighborhoodSample::kImageLattice, 0.80);
+  const std::vector<double> lattice =
+      ExpectSafeAndCovering({1u, 4u, 6u}, NeighborhoodSample::kImageLattice, 0.80);
+  const std::vector<double> index_order =
+      ExpectSafeAndCovering({1u, 4u, 6u}, NeighborhoodSample::kIndexOrder, 0.75);
+  ASSERT_EQ(lattice.size(), index_order.size());
+  for (std::size_t i = 0; i < lattice.size(); ++i) EXPECT_GT(lattice[i], index_order[i]) << i;
 }
 
 }  // namespace

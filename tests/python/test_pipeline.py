@@ -99,6 +99,21 @@ def test_steps_match_foothold_run(real_data, cli, tmp_path):
     assert result.viewpoint_W.tolist() == STEPS_SENSOR
 
 
+def test_the_lattice_sample_is_the_index_order_on_a_kd_tree(real_data):
+    # An unorganized lidar cloud is searched by the k-d tree, where both samples keep the same
+    # points: the same map, byte for byte.
+    cloud = foothold.read_cloud(real_data(STEPS))
+    foot = foothold.parse_foot(FOOT)
+    texts = []
+    for sample in (foothold.NeighborhoodSample.index_order,
+                   foothold.NeighborhoodSample.image_lattice):
+        options = foothold.PipelineOptions(seed_count=60, viewpoint_W=STEPS_SENSOR,
+                                           neighborhood_sample=sample)
+        assert options.neighborhood_sample == sample
+        texts.append(foothold.run_pipeline(cloud, foot, options).to_json_text(foot))
+    assert texts[0] == texts[1] and '"patches"' in texts[0]
+
+
 def test_organized_stair_with_a_config_matches_foothold_run(real_data, cli, tmp_path):
     path = real_data(STAIR)
     config = tmp_path / "stair.yaml"

@@ -63,12 +63,13 @@ class NeighborhoodIndex {
 
   /// At most max_points points of N(center_W, radius_m) spread over it, for a fit: into
   /// `indices` (cleared first), increasing, min(n, max_points) of them (n = |N|). The k-d tree
-  /// takes N's points floor(i n / m), i = 0 .. m - 1; the image window reads only a lattice of
-  /// its window's pixels (every s-th row and column of the image, s >= 1 chosen so that the
-  /// lattice holds about twice max_points of the ball's points; every pixel where it holds fewer
-  /// than max_points) and takes the lattice hits' floor(i L / m)-th, so that a dense
-  /// neighborhood costs a fraction of its window. Returns n, exact for the k-d tree and for the
-  /// window at s = 1, else estimated as the lattice's hits times s^2.
+  /// takes N's points floor(i n / m), i = 0 .. m - 1; the image window keeps only the points at
+  /// a lattice of its window's pixels (every s-th row and column of the image, points off the
+  /// camera model included by their pixel, s in [1, 64] chosen so that the lattice holds about
+  /// twice max_points of the ball's points; every pixel where it holds fewer than max_points)
+  /// and takes the lattice hits' floor(i L / m)-th: it reads only every s-th row of the window.
+  /// Returns n, exact for the k-d tree and for the window at s = 1, else estimated as the
+  /// lattice's hits times s^2.
   /// @throws std::invalid_argument as Radius does, or unless max_points > 0.
   std::size_t RadiusSample(const Eigen::Vector3d& center_W, double radius_m, std::size_t max_points,
                            std::vector<std::size_t>* indices) const;

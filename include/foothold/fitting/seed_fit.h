@@ -33,11 +33,11 @@ enum class NeighborhoodSample {
   /// The whole neighborhood is gathered and its points floor(i n / m), i = 0 .. m - 1, in index
   /// order are kept (the default).
   kIndexOrder,
-  /// NeighborhoodIndex::RadiusSample: on an image window only a lattice of the window's pixels
-  /// is read (every s-th row and column), and floor(i L / m) of its L hits kept; on a k-d tree
-  /// the same as kIndexOrder. The fit stage reads a fraction of each window (on the scene at 300
-  /// seeds the fits take about 15% less time), the sample is even over the image, and
-  /// SeedFit::num_points is then an estimate (RadiusSample).
+  /// NeighborhoodIndex::RadiusSample: on an image window only the points at a lattice of the
+  /// window's pixels are kept (every s-th row and column; only those rows are read), and
+  /// floor(i L / m) of its L hits; on a k-d tree the same as kIndexOrder. The fit stage reads a
+  /// fraction of each window (on the scene at 300 seeds it costs 9-18% less), the sample is even
+  /// over the image, and SeedFit::num_points is then an estimate (RadiusSample).
   kImageLattice,
 };
 

@@ -78,11 +78,11 @@ struct PipelineOptions {
   double radius_m = 0.0;
   /// Which points of each neighborhood the fit keeps (seed_fit.h): kIndexOrder (the default)
   /// gathers the whole neighborhood and keeps every floor(i n / fit.max_points)-th point;
-  /// kImageLattice reads only a lattice of an image window's pixels (fits about 15% faster on
-  /// the scene; a different sample, so different maps: on the scene's seeds 1-12 it covered
-  /// 0.812-0.854 of the seen ground against the default's 0.777-0.844, every stable foothold but
-  /// seed 7's one truly safe, while the on-demand plans from the scene's usual start found no
-  /// way past the first step: docs/pipeline.md).
+  /// kImageLattice keeps only the points at a lattice of an image window's pixels (the fit
+  /// stage 9-18% cheaper on the scene; a different sample, so different maps: on the scene's seeds
+  /// 1-12 it covered 0.812-0.854 of the seen ground against the default's 0.777-0.844, every stable
+  /// foothold but seed 7's one truly safe, while the on-demand plans from the scene's usual start
+  /// found no way past the first step: docs/pipeline.md).
   NeighborhoodSample neighborhood_sample = NeighborhoodSample::kIndexOrder;
   /// The fit and its validation (fit_options.h). Its viewpoint_W is replaced by `viewpoint_W`
   /// below, or by the cloud's sensor origin.
