@@ -275,7 +275,7 @@ class CoverageOptions:
     target_cells: int
     inside_threshold: float
     outside_threshold: float
-    ball_center_W: Optional[_F64]
+    ball_center_W: _F64
     ball_radius_m: float
 
 class FitOptions:

@@ -85,11 +85,11 @@ void BindOptions(py::module_& m) {
       .def_readwrite("inside_threshold", &CoverageOptions::inside_threshold, "t_i / n_e (0.5).")
       .def_readwrite("outside_threshold", &CoverageOptions::outside_threshold, "t_o / n_e (0.5).")
       .def_readwrite("ball_center_W", &CoverageOptions::ball_center_W,
-                     "The centre (m, world) of the ball the points were gathered in, or None: "
-                     "an empty cell beyond the ball's reach is then not a hole (C++ coverage.h, "
-                     "rule 7; fit_at_seeds sets it to each seed).")
+                     "The centre (m, world) of the ball the points were gathered in: with a "
+                     "finite ball_radius_m an empty cell beyond the ball's reach is not a hole "
+                     "(C++ coverage.h, rule 7; fit_at_seeds sets both to each seed's).")
       .def_readwrite("ball_radius_m", &CoverageOptions::ball_radius_m,
-                     "The ball's radius (m), finite and >= 0, with ball_center_W.");
+                     "The ball's radius (m), >= 0; inf (the default): no ball.");
 
   py::class_<FitOptions>(m, "FitOptions",
                          "Options of fit_surface and fit_patch (C++ FitOptions: every tolerance "

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,12 +24,10 @@ void Validate(const CoverageOptions& o) {
                "CoverageOptions.inside_threshold", o.inside_threshold, "must be finite and >= 0");
   RequireValue(std::isfinite(o.outside_threshold) && o.outside_threshold >= 0.0,
                "CoverageOptions.outside_threshold", o.outside_threshold, "must be finite and >= 0");
-  if (o.ball_center_W.has_value()) {
-    RequireValue(o.ball_center_W->allFinite(), "CoverageOptions.ball_center_W",
-                 o.ball_center_W->transpose(), "must be finite (m)");
-    RequireValue(std::isfinite(o.ball_radius_m) && o.ball_radius_m >= 0.0,
-                 "CoverageOptions.ball_radius_m", o.ball_radius_m, "must be finite and >= 0 (m)");
-  }
+  RequireValue(o.ball_center_W.allFinite(), "CoverageOptions.ball_center_W",
+               o.ball_center_W.transpose(), "must be finite (m)");
+  RequireValue(o.ball_radius_m >= 0.0, "CoverageOptions.ball_radius_m", o.ball_radius_m,
+               "must be >= 0 (m; infinity: no ball)");
 }
 
 }  // namespace
@@ -92,10 +89,8 @@ CoverageResult ComputeCoverage(const Patch& patch, std::span<const Eigen::Vector
   }
 
   // Rule 7: the ball's centre in the local xy plane.
-  const std::optional<Eigen::Vector2d> ball_L =
-      options.ball_center_W.has_value()
-          ? std::optional<Eigen::Vector2d>((R.transpose() * (*options.ball_center_W - t)).head<2>())
-          : std::nullopt;
+  const bool has_ball = std::isfinite(options.ball_radius_m);
+  const Eigen::Vector2d ball_L = (R.transpose() * (options.ball_center_W - t)).head<2>();
   const double ball_r2 = options.ball_radius_m * options.ball_radius_m;
   CoverageResult result;
   result.cell_size_m = w;
@@ -117,10 +112,10 @@ CoverageResult ComputeCoverage(const Patch& patch, std::span<const Eigen::Vector
       const bool good = ic >= std::lround(a_in * t_in) && oc <= std::lround(a_out * t_out);
       if (good) ++result.good_cells;
       if (overlap <= 0.0 && ic == 0 && oc == 0) ++result.empty_outside_cells;
-      if (!good && ball_L.has_value() && ic == 0 && oc == 0) {
+      if (!good && has_ball && ic == 0 && oc == 0) {
         // The cell's nearest point to the ball's centre, farther than r: unreachable.
-        const double gx = std::max({lo.x() - ball_L->x(), 0.0, ball_L->x() - hi.x()});
-        const double gy = std::max({lo.y() - ball_L->y(), 0.0, ball_L->y() - hi.y()});
+        const double gx = std::max({lo.x() - ball_L.x(), 0.0, ball_L.x() - hi.x()});
+        const double gy = std::max({lo.y() - ball_L.y(), 0.0, ball_L.y() - hi.y()});
         if (gx * gx + gy * gy > ball_r2) ++result.unreachable_cells;
       }
     }

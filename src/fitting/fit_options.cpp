@@ -86,11 +86,10 @@ void FitOptions::Validate() const {
                coverage.target_cells, "must be >= 1");
   RequireFiniteAtLeast(coverage.inside_threshold, 0.0, "FitOptions.coverage.inside_threshold");
   RequireFiniteAtLeast(coverage.outside_threshold, 0.0, "FitOptions.coverage.outside_threshold");
-  if (coverage.ball_center_W.has_value()) {
-    RequireValue(coverage.ball_center_W->allFinite(), "FitOptions.coverage.ball_center_W",
-                 coverage.ball_center_W->transpose(), "must be finite (m)");
-    RequireFiniteAtLeast(coverage.ball_radius_m, 0.0, "FitOptions.coverage.ball_radius_m");
-  }
+  RequireValue(coverage.ball_center_W.allFinite(), "FitOptions.coverage.ball_center_W",
+               coverage.ball_center_W.transpose(), "must be finite (m)");
+  RequireValue(coverage.ball_radius_m >= 0.0, "FitOptions.coverage.ball_radius_m",
+               coverage.ball_radius_m, "must be >= 0 (m; infinity: no ball)");
 }
 
 }  // namespace foothold

@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <limits>
 #include <map>
-#include <optional>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -48,8 +47,8 @@ std::vector<Eigen::Vector3d> UniformPoints(const Patch& patch, int n, std::mt199
 // left out (rule 7).
 std::pair<int, int> ReferenceCounts(const Patch& patch, const std::vector<Eigen::Vector3d>& p_W,
                                     double w, double t_in_factor, double t_out_factor,
-                                    const std::optional<Eigen::Vector2d>& ball_L = std::nullopt,
-                                    double ball_r = 0.0) {
+                                    const Eigen::Vector2d& ball_L = Eigen::Vector2d::Zero(),
+                                    double ball_r = std::numeric_limits<double>::infinity()) {
   auto [lo, hi] = patch.boundary().BoundingBox();
   std::vector<Eigen::Vector2d> u;
   for (const Eigen::Vector3d& p : p_W) {
@@ -78,10 +77,10 @@ std::pair<int, int> ReferenceCounts(const Patch& patch, const std::vector<Eigen:
       const double ai = std::min(overlap / (w * w), 1.0);
       const bool is_good = ic >= std::lround(ai * t_in_factor * ne) &&
                            oc <= std::lround((1 - ai) * t_out_factor * ne);
-      if (ball_L.has_value() && !is_good && ic == 0 && oc == 0) {
+      if (std::isfinite(ball_r) && !is_good && ic == 0 && oc == 0) {
         // The nearest point of the cell to the centre, found by clamping.
-        const Eigen::Vector2d nearest = ball_L->cwiseMax(c0).cwiseMin(c0 + Eigen::Vector2d(w, w));
-        if ((nearest - *ball_L).norm() > ball_r) continue;  // u
+        const Eigen::Vector2d nearest = ball_L.cwiseMax(c0).cwiseMin(c0 + Eigen::Vector2d(w, w));
+        if ((nearest - ball_L).norm() > ball_r) continue;  // u
       }
       ++usable;
       good += is_good;
@@ -294,7 +293,7 @@ TEST(Coverage, BadInputsThrow) {
             }).find("ball_center_W"),
             std::string::npos);
   o.ball_center_W = Eigen::Vector3d::Zero();
-  for (const double bad : {-0.1, std::numeric_limits<double>::infinity(), std::nan("")}) {
+  for (const double bad : {-0.1, std::nan("")}) {
     o.ball_radius_m = bad;
     EXPECT_NE(test::ThrownMessage<std::invalid_argument>([&] {
                 Coverage(patch, one, o);
@@ -302,6 +301,8 @@ TEST(Coverage, BadInputsThrow) {
               std::string::npos)
         << bad;
   }
+  o.ball_radius_m = std::numeric_limits<double>::infinity();  // no ball
+  EXPECT_NO_THROW(Coverage(patch, one, o));
 }
 
 }  // namespace

@@ -14,8 +14,8 @@
 //  5. a cell is good iff i_c >= round(a_i t_i) and o_c <= round(a_o t_o).
 //  6. e_o counts the cells entirely outside the boundary (A = 0) with no points, n_c all cells and
 //     n_g the good ones; the coverage is (n_g - e_o) / (n_c - e_o) in [0, 1].
-//  7. with a ball (CoverageOptions::ball_center_W, ball_radius_m: the points are N(c, r), as
-//     FitAtSeed gathers them): a cell with no points that is not good and lies entirely farther
+//  7. with a finite ball (CoverageOptions::ball_center_W, ball_radius_m: the points are N(c, r),
+//     as FitAtSeed gathers them): a cell with no points that is not good and lies entirely farther
 //     than r from c's projection onto the local xy plane is unreachable (u): no point of the ball
 //     can project there (the projection is 1-Lipschitz), so its emptiness is the neighborhood's
 //     shape, not a hole in the surface (a rectangle bounding a disc of points has four such
@@ -26,7 +26,7 @@
 // times target_cells).
 #pragma once
 
-#include <optional>
+#include <limits>
 #include <span>
 
 #include <Eigen/Core>
@@ -43,11 +43,11 @@ struct CoverageOptions {
   /// t_i / n_e and t_o / n_e (the original's 0.5 and 0.5).
   double inside_threshold = 0.5;
   double outside_threshold = 0.5;
-  /// The centre c (m, world frame) of the ball the points were gathered in, for rule 7; absent:
-  /// no cell is unreachable (the original's test). FitAtSeed sets it to each seed.
-  std::optional<Eigen::Vector3d> ball_center_W;
-  /// The ball's radius r (m), finite and >= 0; used with ball_center_W.
-  double ball_radius_m = 0.0;
+  /// The ball the points were gathered in, for rule 7: its centre c (m, world frame), finite,
+  /// and its radius r (m), >= 0; infinity (the default) means no ball: no cell is unreachable
+  /// (the original's test). FitAtSeed sets both to each seed's.
+  Eigen::Vector3d ball_center_W = Eigen::Vector3d::Zero();
+  double ball_radius_m = std::numeric_limits<double>::infinity();
 };
 
 /// The counts behind a coverage value.
@@ -64,7 +64,7 @@ struct CoverageResult {
 /// The coverage test above for `points_W` (m, world frame) against `patch`.
 /// @throws std::invalid_argument if points_W is empty or holds a non-finite point, an option is
 ///     out of range (cell_size_m < 0 or not finite, target_cells < 1, thresholds < 0 or not
-///     finite, a ball centre not finite, ball_radius_m < 0 or not finite), or the grid over the
+///     finite, a ball centre not finite, ball_radius_m < 0 or NaN), or the grid over the
 ///     boundary would have more than 10^7 cells.
 CoverageResult ComputeCoverage(const Patch& patch, std::span<const Eigen::Vector3d> points_W,
                                const CoverageOptions& options = {});
