@@ -37,6 +37,19 @@ std::vector<Eigen::Vector3d> BruteNeighborhood(const PointCloud& cloud, const Ei
   return out;
 }
 
+// `count` valid cloud points picked at random (m).
+std::vector<Eigen::Vector3d> RandomValidPoints(const PointCloud& cloud, std::size_t count,
+                                               std::uint64_t seed) {
+  std::vector<Eigen::Vector3d> out;
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<std::size_t> pick(0, cloud.size() - 1);
+  while (out.size() < count) {
+    const Eigen::Vector3f& p = cloud.points[pick(rng)];
+    if (IsValidPoint(p)) out.push_back(p.cast<double>());
+  }
+  return out;
+}
+
 // The fit options FitAtSeed gives FitPatch at a seed: the coverage test knows the ball.
 FitOptions AtSeed(const FitOptions& fit, const Eigen::Vector3d& seed_W, double radius_m) {
   FitOptions at = fit;
@@ -53,13 +66,7 @@ TEST(FitAtSeeds, EachSeedIsFitPatchOnItsNeighborhood) {
   const NeighborhoodIndex index(cloud);
   SeedFitOptions options;
   options.fit.viewpoint_W = cloud.sensor_origin;
-  std::vector<Eigen::Vector3d> seeds_W;
-  std::mt19937_64 rng(3);
-  std::uniform_int_distribution<std::size_t> pick(0, cloud.size() - 1);
-  while (seeds_W.size() < 25) {
-    const Eigen::Vector3f& p = cloud.points[pick(rng)];
-    if (IsValidPoint(p)) seeds_W.push_back(p.cast<double>());
-  }
+  std::vector<Eigen::Vector3d> seeds_W = RandomValidPoints(cloud, 25, 3);
   seeds_W.push_back({100.0, 100.0, 100.0});  // far from every point: an empty neighborhood
   const std::vector<SeedFit> fits = FitAtSeeds(cloud, index, seeds_W, options);
   ASSERT_EQ(fits.size(), seeds_W.size());
@@ -92,13 +99,7 @@ TEST(FitAtSeeds, EachNeighborhoodSampleIsFitPatchOnItsPoints) {
   const NeighborhoodIndex window(cloud);
   const NeighborhoodIndex tree(cloud, NeighborhoodSearch::kKdTree);
   ASSERT_EQ(window.method(), NeighborhoodSearch::kImageWindow);
-  std::vector<Eigen::Vector3d> seeds_W;
-  std::mt19937_64 rng(5);
-  std::uniform_int_distribution<std::size_t> pick(0, cloud.size() - 1);
-  while (seeds_W.size() < 20) {
-    const Eigen::Vector3f& p = cloud.points[pick(rng)];
-    if (IsValidPoint(p)) seeds_W.push_back(p.cast<double>());
-  }
+  const std::vector<Eigen::Vector3d> seeds_W = RandomValidPoints(cloud, 20, 5);
   SeedFitOptions options;
   options.fit.viewpoint_W = cloud.sensor_origin;
   options.neighborhood_max_points = 24;
