@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <optional>
 #include <string>
 
+#include "fitting/every_kth.h"
 #include "fitting/kd_tree.h"
 #include "fitting/pinhole_window.h"
 #include "foothold/common/error.h"
@@ -86,15 +86,7 @@ std::size_t NeighborhoodIndex::RadiusSample(const Eigen::Vector3d& center_W, dou
     std::sort(indices->begin(), indices->end());
     n = indices->size();
   }
-  // Every floor(i L / m)-th of the L found (in place: the k-th kept is at or after k).
-  const std::size_t found = indices->size();
-  if (found > max_points) {
-    for (std::size_t i = 0; i < max_points; ++i) {
-      (*indices)[i] =
-          (*indices)[static_cast<std::size_t>(static_cast<std::uint64_t>(i) * found / max_points)];
-    }
-    indices->resize(max_points);
-  }
+  internal::KeepEveryKth(indices, max_points);
   return n;
 }
 

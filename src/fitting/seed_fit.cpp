@@ -1,12 +1,12 @@
 #include "foothold/fitting/seed_fit.h"
 
 #include <cmath>
-#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "common/enum_text.h"
 #include "common/parallel_for.h"
+#include "fitting/every_kth.h"
 #include "foothold/common/error.h"
 
 namespace foothold {
@@ -50,16 +50,10 @@ SeedFit FitAtSeed(const PointCloud& cloud, const NeighborhoodIndex& index,
     n = indices.size();
   }
   // kIndexOrder: every floor(i n / m)-th (RadiusSample subsamples its own hits the same way).
-  const auto max_points = static_cast<std::size_t>(options.neighborhood_max_points);
-  const std::size_t found = indices.size();
-  const std::size_t m = max_points > 0 && found > max_points ? max_points : found;
+  internal::KeepEveryKth(&indices, static_cast<std::size_t>(options.neighborhood_max_points));
   std::vector<Eigen::Vector3d> points_W;
-  points_W.reserve(m);
-  for (std::size_t i = 0; i < m; ++i) {
-    const std::size_t k =
-        m == found ? i : static_cast<std::size_t>(static_cast<std::uint64_t>(i) * found / m);
-    points_W.push_back(cloud.points[indices[k]].cast<double>());
-  }
+  points_W.reserve(indices.size());
+  for (const std::size_t i : indices) points_W.push_back(cloud.points[i].cast<double>());
   SeedFit out;
   out.seed_W = seed_W;
   out.num_points = n;
