@@ -86,8 +86,10 @@ void BindOptions(py::module_& m) {
       .def_readwrite("outside_threshold", &CoverageOptions::outside_threshold, "t_o / n_e (0.5).")
       .def_readwrite("ball_center_W", &CoverageOptions::ball_center_W,
                      "The centre (m, world) of the ball the points were gathered in: with a "
-                     "finite ball_radius_m an empty cell beyond the ball's reach is not a hole "
-                     "(C++ coverage.h, rule 7; fit_at_seeds sets both to each seed's).")
+                     "finite ball_radius_m an empty cell beyond the ball's reach is not a hole, "
+                     "and a cell at the ball's edge expects points only over its part within "
+                     "reach (C++ coverage.h, rules 7 and 8; fit_at_seeds sets both to each "
+                     "seed's).")
       .def_readwrite("ball_radius_m", &CoverageOptions::ball_radius_m,
                      "The ball's radius (m), >= 0; inf (the default): no ball.");
 

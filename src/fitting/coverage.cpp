@@ -88,7 +88,7 @@ CoverageResult ComputeCoverage(const Patch& patch, std::span<const Eigen::Vector
     }
   }
 
-  // Rule 7: the ball's centre in the local xy plane.
+  // Rules 7 and 8: the ball's centre in the local xy plane.
   const bool has_ball = std::isfinite(options.ball_radius_m);
   const Eigen::Vector2d ball_L = (R.transpose() * (options.ball_center_W - t)).head<2>();
   const double ball_r2 = options.ball_radius_m * options.ball_radius_m;
@@ -105,19 +105,31 @@ CoverageResult ComputeCoverage(const Patch& patch, std::span<const Eigen::Vector
       const double overlap = CellOverlapArea(boundary, lo, hi);
       const double a_in = std::min(overlap / cell_area, 1.0);
       const double a_out = 1.0 - a_in;
+      // The cell's nearest and farthest points to the ball's centre (rules 7 and 8).
+      const double gx = std::max({lo.x() - ball_L.x(), 0.0, ball_L.x() - hi.x()});
+      const double gy = std::max({lo.y() - ball_L.y(), 0.0, ball_L.y() - hi.y()});
+      const double fx = std::max(std::abs(lo.x() - ball_L.x()), std::abs(hi.x() - ball_L.x()));
+      const double fy = std::max(std::abs(lo.y() - ball_L.y()), std::abs(hi.y() - ball_L.y()));
+      const bool beyond = has_ball && gx * gx + gy * gy > ball_r2;
+      // Rule 8: a cell the disc's edge crosses expects points over its part within the disc.
+      double reach_in = a_in;
+      if (has_ball && !beyond && fx * fx + fy * fy > ball_r2 && options.ball_radius_m > 0.0) {
+        const double r = options.ball_radius_m;
+        const double disc =
+            r * r *
+            internal::DiskRectangleArea((lo.x() - ball_L.x()) / r, (hi.x() - ball_L.x()) / r,
+                                        (lo.y() - ball_L.y()) / r, (hi.y() - ball_L.y()) / r);
+        if (disc > 0.0) reach_in = std::min(std::min(overlap, disc) / cell_area, 1.0);
+      }
       const std::size_t c = static_cast<std::size_t>(j * ni + i);
       const int ic = inside_count[c];
       const int oc = outside_count[c];
       ++result.cells;
-      const bool good = ic >= std::lround(a_in * t_in) && oc <= std::lround(a_out * t_out);
+      const bool good = ic >= std::lround(reach_in * t_in) && oc <= std::lround(a_out * t_out);
       if (good) ++result.good_cells;
       if (overlap <= 0.0 && ic == 0 && oc == 0) ++result.empty_outside_cells;
-      if (!good && has_ball && ic == 0 && oc == 0) {
-        // The cell's nearest point to the ball's centre, farther than r: unreachable.
-        const double gx = std::max({lo.x() - ball_L.x(), 0.0, ball_L.x() - hi.x()});
-        const double gy = std::max({lo.y() - ball_L.y(), 0.0, ball_L.y() - hi.y()});
-        if (gx * gx + gy * gy > ball_r2) ++result.unreachable_cells;
-      }
+      // Rule 7: an empty bad cell wholly beyond the ball's reach.
+      if (!good && beyond && ic == 0 && oc == 0) ++result.unreachable_cells;
     }
   }
   std::sort(far_cells.begin(), far_cells.end());

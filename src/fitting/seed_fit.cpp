@@ -57,8 +57,8 @@ SeedFit FitAtSeed(const PointCloud& cloud, const NeighborhoodIndex& index,
   SeedFit out;
   out.seed_W = seed_W;
   out.num_points = n;
-  // The coverage test knows the ball (CoverageOptions rule 7): its empty cells beyond the
-  // ball's reach are the neighborhood's shape, not holes.
+  // The coverage test knows the ball (CoverageOptions rules 7 and 8): its empty cells beyond
+  // the ball's reach, and the parts of cells beyond it, are the neighborhood's shape, not holes.
   FitOptions fit = options.fit;
   fit.coverage.ball_center_W = seed_W;
   fit.coverage.ball_radius_m = options.radius_m;

@@ -42,9 +42,26 @@ std::vector<Eigen::Vector3d> UniformPoints(const Patch& patch, int n, std::mt199
   return p;
 }
 
+// The area of the disc of radius r around b inside the cell [lo, hi], by the midpoint rule over
+// x (independent of the closed form the coverage uses; 20000 strips, deterministic).
+double DiscCellArea(const Eigen::Vector2d& b, double r, const Eigen::Vector2d& lo,
+                    const Eigen::Vector2d& hi) {
+  const int strips = 20000;
+  const double h = (hi.x() - lo.x()) / strips;
+  double area = 0.0;
+  for (int k = 0; k < strips; ++k) {
+    const double dx = lo.x() + (k + 0.5) * h - b.x();
+    if (std::abs(dx) >= r) continue;
+    const double s = std::sqrt(r * r - dx * dx);
+    area += h * std::max(0.0, std::min(hi.y(), b.y() + s) - std::max(lo.y(), b.y() - s));
+  }
+  return area;
+}
+
 // The test written out literally: every cell of the box enlarged to hold all points.
 // With a ball (its centre's local xy and radius), an empty bad cell wholly beyond its reach is
-// left out (rule 7).
+// left out (rule 7), and a cell the disc's edge crosses expects points over the smaller of its
+// parts within the boundary and within the disc (rule 8).
 std::pair<int, int> ReferenceCounts(const Patch& patch, const std::vector<Eigen::Vector3d>& p_W,
                                     double w, double t_in_factor, double t_out_factor,
                                     const Eigen::Vector2d& ball_L = Eigen::Vector2d::Zero(),
@@ -75,13 +92,24 @@ std::pair<int, int> ReferenceCounts(const Patch& patch, const std::vector<Eigen:
       const int oc = it == counts.end() ? 0 : it->second.second;
       if (overlap <= 0.0 && ic == 0 && oc == 0) continue;  // e_o
       const double ai = std::min(overlap / (w * w), 1.0);
-      const bool is_good = ic >= std::lround(ai * t_in_factor * ne) &&
-                           oc <= std::lround((1 - ai) * t_out_factor * ne);
-      if (std::isfinite(ball_r) && !is_good && ic == 0 && oc == 0) {
-        // The nearest point of the cell to the centre, found by clamping.
-        const Eigen::Vector2d nearest = ball_L.cwiseMax(c0).cwiseMin(c0 + Eigen::Vector2d(w, w));
-        if ((nearest - ball_L).norm() > ball_r) continue;  // u
+      const Eigen::Vector2d c1 = c0 + Eigen::Vector2d(w, w);
+      // The nearest point of the cell to the centre, found by clamping, and the farthest corner.
+      const Eigen::Vector2d nearest = ball_L.cwiseMax(c0).cwiseMin(c1);
+      const bool beyond = std::isfinite(ball_r) && (nearest - ball_L).norm() > ball_r;
+      double reach = ai;
+      double farthest = 0.0;
+      for (const double x : {c0.x(), c1.x()}) {
+        for (const double y : {c0.y(), c1.y()}) {
+          farthest = std::max(farthest, (Eigen::Vector2d(x, y) - ball_L).norm());
+        }
       }
+      if (std::isfinite(ball_r) && !beyond && farthest > ball_r && ball_r > 0.0) {
+        const double disc = DiscCellArea(ball_L, ball_r, c0, c1);
+        if (disc > 0.0) reach = std::min(std::min(overlap, disc) / (w * w), 1.0);
+      }
+      const bool is_good = ic >= std::lround(reach * t_in_factor * ne) &&
+                           oc <= std::lround((1 - ai) * t_out_factor * ne);
+      if (beyond && !is_good && ic == 0 && oc == 0) continue;  // u
       ++usable;
       good += is_good;
     }
@@ -192,7 +220,8 @@ TEST(Coverage, CurvedPatchesUseTheLocalXyPlane) {
 }
 
 // A rectangle that bounds a disc of points (a cylinder patch on a ball's points) has four empty
-// corners beyond the ball: holes to the original test, the neighborhood's shape with the ball.
+// corners beyond the ball and a ring of cells the ball's edge cuts: holes and thin cells to the
+// original test, the neighborhood's shape with the ball.
 TEST(Coverage, CellsBeyondTheBallAreNotHolesButHolesWithinItAre) {
   std::mt19937_64 rng(6);
   for (int trial = 0; trial < 20; ++trial) {
@@ -210,7 +239,9 @@ TEST(Coverage, CellsBeyondTheBallAreNotHolesButHolesWithinItAre) {
     // About pi / 4 of the cells hold points without the ball (0.69-0.80 with the grid's phase).
     EXPECT_LT(plain.coverage, 0.82) << trial;
     EXPECT_EQ(plain.unreachable_cells, 0);
-    EXPECT_GE(with_ball.coverage, 0.84) << trial;
+    // Rules 7 and 8 (the corners left out, the ring of cells at the disc's edge asked only for
+    // their part within it): 0.92-1.00 here; rule 7 alone: from 0.84.
+    EXPECT_GE(with_ball.coverage, 0.9) << trial;
     EXPECT_GE(with_ball.coverage - plain.coverage, 0.08) << trial;
     EXPECT_GT(with_ball.unreachable_cells, 0);
     // A hole inside the ball's reach (a third of the disc) still counts.

@@ -292,10 +292,10 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         // A DRC staircase, z up, the lidar's position from SOURCES.md (the file has none).
         PipelineCase{"tilted-steps.pcd", "rect:0.20x0.10", Eigen::Vector3d::UnitZ(),
-                     Eigen::Vector3d(0.248, 0.012, 1.806), 200, 105},
+                     Eigen::Vector3d(0.248, 0.012, 1.806), 200, 108},
         // A Kinect v2 over a stair, organized, +x down along gravity.
         PipelineCase{"0000_cloud.pcd", "rect:0.20x0.10", -Eigen::Vector3d::UnitX(), std::nullopt,
-                     100, 25},
+                     100, 29},
         // PCL's table scene, organized with NaN returns, camera frame looking down at the table.
         PipelineCase{"table_scene_mug_stereo_textured.pcd", "rect:0.10x0.05",
                      Eigen::Vector3d(0.0, -1.0, -1.0), std::nullopt, 100, 17}));

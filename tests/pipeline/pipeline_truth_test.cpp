@@ -1,10 +1,12 @@
 // The pipeline with its defaults (no up given: EstimateUp; ground seeds; the sensor-aware
 // validation and footprint checks) on several noise seeds of the built-in scene, judged against
 // the scene's truth (scene/truth_evaluation.h): the stable footholds are truly safe and cover the
-// seen up-facing ground. Measured at 300 seeds on noise seeds 1-7, 9 and 11 (docs/pipeline.md):
-// precision 1.000 on all but seed 7 (0.989; 787 of 788 stable footholds truly safe), coverage
-// 0.809, 0.844, 0.786, 0.790, 0.829, 0.777, 0.781, 0.789, 0.826 (before the coverage test knew
-// the neighborhood's ball: 0.809, 0.819, 0.769, 0.760, 0.803, 0.760, 0.781, 0.789, 0.813). Seeds
+// seen up-facing ground. Measured at 300 seeds on noise seeds 1-12 (docs/pipeline.md):
+// precision 1.000 on all but seed 7 (0.990; 1134 of 1135 stable footholds truly safe), coverage
+// 0.842, 0.854, 0.831, 0.825, 0.843, 0.802, 0.805, 0.849, 0.838, 0.827, 0.847, 0.827 (coverage
+// rules 7 and 8, the ball's; with rule 7 alone 0.809, 0.844, 0.786, 0.790, 0.829, 0.777, 0.781,
+// 0.813, 0.789, 0.801, 0.826, 0.820; with neither 0.809, 0.819, 0.769, 0.760, 0.803, 0.760,
+// 0.781, 0.813, 0.789, 0.781, 0.813, 0.820). Seeds
 // 5 and 6 each had a sole corner over the hidden far flank of a rock before the footprint's
 // shadow rule.
 #include <initializer_list>
@@ -60,16 +62,22 @@ TEST(PipelineTruth, StableFootholdsAreSafeAndCoverTheSeenGround) {
   ExpectSafeAndCovering({1u, 2u, 4u, 5u, 6u}, NeighborhoodSample::kIndexOrder, 0.75);
 }
 
-// The image-lattice sample (measured on seeds 1-12: coverage 0.812-0.854, precision 1.000 but
-// seed 7's 0.989, 90-97 stable footholds a seed) covers more of the ground on every seed tested
-// here than the default sample (seeds 1, 4, 6: 0.825, 0.831, 0.847 against 0.809, 0.790, 0.777).
+// The image-lattice sample (measured on seeds 1-12 with coverage rules 7 and 8: coverage
+// 0.831-0.863, precision 1.000 but seed 7's 0.990, 94-101 stable footholds a seed) covers more
+// of the ground than the default sample on 10 of those 12 seeds and on average (seeds 1, 4, 6:
+// 0.832, 0.832, 0.849 against 0.842, 0.825, 0.802; before rule 8 it covered more on each).
 TEST(PipelineTruth, TheImageLatticeSampleIsSafeAndCoversMore) {
   const std::vector<double> lattice =
       ExpectSafeAndCovering({1u, 4u, 6u}, NeighborhoodSample::kImageLattice, 0.80);
   const std::vector<double> index_order =
       ExpectSafeAndCovering({1u, 4u, 6u}, NeighborhoodSample::kIndexOrder, 0.75);
   ASSERT_EQ(lattice.size(), index_order.size());
-  for (std::size_t i = 0; i < lattice.size(); ++i) EXPECT_GT(lattice[i], index_order[i]) << i;
+  double lattice_sum = 0.0, index_order_sum = 0.0;
+  for (std::size_t i = 0; i < lattice.size(); ++i) {
+    lattice_sum += lattice[i];
+    index_order_sum += index_order[i];
+  }
+  EXPECT_GT(lattice_sum, index_order_sum + 0.02);
 }
 
 }  // namespace

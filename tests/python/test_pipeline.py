@@ -77,14 +77,14 @@ def test_steps_match_foothold_run(real_data, cli, tmp_path):
     # The same map file, byte for byte: every patch, contact and score printed the same.
     assert result.to_json_text(foot) == cli_text
     assert result.to_json(foot) == json.loads(cli_text)
-    # 105 footholds, one per cell, with the ground seeds: the floor and block tops.
-    assert len(result.map.patches) == 105
+    # 108 footholds, one per cell, with the ground seeds: the floor and block tops.
+    assert len(result.map.patches) == 108
     outcomes = json.loads(cli_text)["outcomes"]
-    assert outcomes["foothold"] == 105 and outcomes["outranked"] == 0
+    assert outcomes["foothold"] == 108 and outcomes["outranked"] == 0
     assert sum(v for k, v in outcomes.items() if k != "outranked") == 200 == len(result.seeds)
     # The seed results agree with the map: each foothold's score is its map record's score.
     in_map = [s for s in result.seeds if s.map_index is not None]
-    assert len(in_map) == 105
+    assert len(in_map) == 108
     for seed in in_map:
         assert seed.outcome == foothold.SeedOutcome.foothold
         record = result.map.patches[seed.map_index]

@@ -21,6 +21,15 @@
 //     shape, not a hole in the surface (a rectangle bounding a disc of points has four such
 //     corners). The coverage is then (n_g - e_o) / (n_c - e_o - u), never lower than without
 //     the ball; a hole within the ball's reach still counts.
+//  8. with a ball, a cell that the disc D of radius r about c's projection partly covers (its
+//     nearest point within r, its farthest beyond) expects points only over its part in D: rule
+//     5's inside share is a_i = min(A, A_D) / w^2, A_D the exact area of the cell in D
+//     (DiskRectangleArea). Points of the ball project into D, so the cell's part outside D holds
+//     none whatever the surface; min(A, A_D) bounds the area of the cell in both the boundary
+//     and D from above, so the test asks no fewer points than that area would. The outside share
+//     a_o stays 1 - A / w^2. A cell at the ball's edge is then no longer failed for the ball's
+//     shape (a rectangle bounding a disc of points has a ring of them), and the rule, like 7,
+//     never lowers the coverage: it only lowers thresholds.
 // The original keeps a patch when the coverage is at least 0.75. When n_e is small the
 // thresholds round to 0 and every cell passes: give at least a few points per cell (N >= 2 or 3
 // times target_cells).
@@ -43,7 +52,7 @@ struct CoverageOptions {
   /// t_i / n_e and t_o / n_e (the original's 0.5 and 0.5).
   double inside_threshold = 0.5;
   double outside_threshold = 0.5;
-  /// The ball the points were gathered in, for rule 7: its centre c (m, world frame), finite,
+  /// The ball the points were gathered in, for rules 7 and 8: its centre c (m, world frame), finite,
   /// and its radius r (m), >= 0; infinity (the default) means no ball: no cell is unreachable
   /// (the original's test). FitAtSeed sets both to each seed's.
   Eigen::Vector3d ball_center_W = Eigen::Vector3d::Zero();

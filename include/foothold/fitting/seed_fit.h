@@ -70,7 +70,7 @@ struct SeedFitOptions {
 /// The fit at one seed (m, cloud frame): N(seed_W, radius_m) gathered with `index` (built over
 /// `cloud`), subsampled by neighborhood_max_points, and FitPatch, its coverage test told the
 /// ball (CoverageOptions::ball_center_W = seed_W, ball_radius_m = radius_m, replacing the
-/// options' own: coverage.h rule 7). options.threads is not used.
+/// options' own: coverage.h rules 7 and 8). options.threads is not used.
 /// The caller validates: options as ValidateSeedFitOptions, a finite seed, the index's cloud.
 SeedFit FitAtSeed(const PointCloud& cloud, const NeighborhoodIndex& index,
                   const Eigen::Vector3d& seed_W, const SeedFitOptions& options);
