@@ -121,6 +121,30 @@ std::optional<std::size_t> HeightGrid::HighestIn(const Eigen::Vector2d& g_G, dou
   return best;
 }
 
+std::optional<std::size_t> HeightGrid::NearestIn(const Eigen::Vector2d& g_G, double radius_m,
+                                                 double lo_m, double hi_m) const {
+  RequireValue(std::isfinite(radius_m) && radius_m >= 0.0, "radius_m", radius_m,
+               "must be a finite length >= 0 (m)");
+  RequireValue(!std::isnan(lo_m) && !std::isnan(hi_m), "height window",
+               std::to_string(lo_m) + ", " + std::to_string(hi_m), "must not be NaN (m)");
+  std::optional<std::size_t> best;
+  double best_d2 = radius_m * radius_m;
+  for (std::int64_t i = Coord(g_G.x() - radius_m); i <= Coord(g_G.x() + radius_m); ++i) {
+    for (std::int64_t j = Coord(g_G.y() - radius_m); j <= Coord(g_G.y() + radius_m); ++j) {
+      for (const Entry& e : Cell(i, j)) {
+        if (e.height < lo_m) break;  // sorted highest first
+        if (e.height > hi_m) continue;
+        const double d2 = (e.g.cast<double>() - g_G).squaredNorm();
+        if (d2 < best_d2 || (d2 == best_d2 && (!best || e.index < *best))) {
+          best_d2 = d2;
+          best = e.index;
+        }
+      }
+    }
+  }
+  return best;
+}
+
 double HeightGrid::MaxAlong(const Eigen::Vector2d& a_G, const Eigen::Vector2d& b_G,
                             double half_width_m) const {
   RequireValue(std::isfinite(half_width_m) && half_width_m >= 0.0, "half_width_m", half_width_m,

@@ -1,7 +1,8 @@
 // Terrain heights on the ground plane (internal to the planner): points binned into square
 // ground cells, each cell's points kept sorted by height, for the two questions the planner
-// asks: the highest point within a height window near a ground point (a cloud source's seed),
-// and the highest point within a corridor about a ground segment (the swing check).
+// asks: the highest point, or the nearest, within a height window near a ground point (a cloud
+// source's seeds), and the highest point within a corridor about a ground segment (the swing
+// check).
 //
 // Layout: every cell's entries lie contiguous in one array (highest first), found through a
 // dense table over the bounding box of the occupied cells when that box holds at most
@@ -38,6 +39,12 @@ class HeightGrid {
   /// within radius_m (ground distance of the point) of g_G; absent when there is none.
   /// @throws std::invalid_argument unless radius_m is finite and >= 0 and neither bound is NaN.
   std::optional<std::size_t> HighestIn(const Eigen::Vector2d& g_G, double radius_m, double lo_m,
+                                       double hi_m) const;
+
+  /// The index of the point with height in [lo_m, hi_m] nearest g_G on the ground (ties: the
+  /// lower index) among those within radius_m of it; absent when there is none.
+  /// @throws std::invalid_argument as HighestIn.
+  std::optional<std::size_t> NearestIn(const Eigen::Vector2d& g_G, double radius_m, double lo_m,
                                        double hi_m) const;
 
   /// The highest height of a point within half_width_m of the ground segment [a_G, b_G]

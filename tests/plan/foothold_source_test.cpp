@@ -3,19 +3,23 @@
 // turned down by a filter is the same foothold when asked again without one.
 #include "foothold/plan/foothold_source.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "foothold/contact/foot_factory.h"
 #include "foothold/pipeline/pipeline.h"
 #include "pipeline/scene_cloud.h"
+#include "plan/height_grid.h"
 
 namespace foothold {
 namespace {
@@ -58,20 +62,21 @@ void ExpectFiltersKeepTheFootholds(const FootholdSource& plain, const FootholdSo
           const Eigen::Vector3d heading_W = G.Heading(yaw);
           const std::optional<StepFoothold> want = plain.Find(g_G, lo, hi, heading_W);
           found += want.has_value() ? 1 : 0;
-          std::optional<Pose> shown;
+          std::vector<Pose> shown;
           EXPECT_FALSE(filtered
                            .Find(g_G, lo, hi, heading_W,
                                  [&](const Pose& X_WS) {
-                                   shown = X_WS;
+                                   shown.push_back(X_WS);
                                    return false;
                                  })
                            .has_value())
               << what;
           if (want.has_value()) {
-            // The filter saw the foothold's pose.
-            ASSERT_TRUE(shown.has_value()) << what;
-            EXPECT_EQ(shown->t(), want->X_WS.t()) << what;
-            EXPECT_EQ(shown->R(), want->X_WS.R()) << what;
+            // The filter saw the foothold's pose (a cloud source may also show it the pose of
+            // another seed's contact).
+            EXPECT_TRUE(std::any_of(shown.begin(), shown.end(), [&](const Pose& X_WS) {
+              return X_WS.t() == want->X_WS.t() && X_WS.R() == want->X_WS.R();
+            })) << what;
             ++seen_by_filter;
           }
           ExpectSameFoothold(
@@ -115,6 +120,50 @@ TEST(FootholdSource, AFilterTurnsFootholdsDownAndKeepsTheRestTheSame) {
   const PipelineResult mapped = RunPipeline(scan.cloud, *foot, dense);
   ExpectFiltersKeepTheFootholds(*MakeMapFootholdSource(mapped.map, *foot),
                                 *MakeMapFootholdSource(mapped.map, *foot), "map");
+}
+
+// The cloud source's answer, written out: the stable foothold of FootholdFinder::At at the
+// highest cloud point near the snapped wish, else at the point nearest it.
+TEST(FootholdSource, TheCloudSourceTriesTheNearestPointWhenTheHighestFails) {
+  const SimulatedScan& scan = test::SceneScan(640, 480, 1);
+  const std::unique_ptr<Foot> foot = ParseFoot("rect:0.2x0.1");
+  const FootholdFinder finder(scan.cloud, *foot, PipelineOptions{});
+  const FootholdSourceOptions options;
+  const std::unique_ptr<FootholdSource> source = MakeCloudFootholdSource(finder, options);
+  const GroundFrame& G = source->ground();
+  const internal::HeightGrid grid(G, scan.cloud.points, options.terrain_cell_m);
+  const double inf = std::numeric_limits<double>::infinity();
+  const double s = 0.05;  // the default snap_radius_m
+  const auto stable_at = [&](std::size_t i) -> std::optional<Pose> {
+    const SeedResult r = finder.At(scan.cloud.points[i].cast<double>(), G.Heading(0.0));
+    if (r.outcome != SeedOutcome::kFoothold || !r.contact->contact->stable) return std::nullopt;
+    return r.contact->contact->X_WS;
+  };
+  int wishes = 0, found = 0, by_the_nearest = 0;
+  for (double x = 0.5; x <= 2.6; x += 0.1) {
+    for (double y = -0.9; y <= 0.9; y += 0.1) {
+      ++wishes;
+      const Eigen::Vector2d g_G = G.Ground(Eigen::Vector3d(x, y, 0.0));
+      const Eigen::Vector2d snapped = (g_G / s).array().round().matrix() * s;
+      const std::optional<std::size_t> highest = grid.HighestIn(snapped, s, -inf, inf);
+      const std::optional<std::size_t> nearest = grid.NearestIn(snapped, s, -inf, inf);
+      std::optional<Pose> want = highest ? stable_at(*highest) : std::nullopt;
+      if (!want && nearest && nearest != highest) {
+        want = stable_at(*nearest);
+        by_the_nearest += want.has_value() ? 1 : 0;
+      }
+      const std::optional<StepFoothold> got = source->Find(g_G, -inf, inf, G.Heading(0.0));
+      ASSERT_EQ(got.has_value(), want.has_value()) << x << ", " << y;
+      if (got) {
+        EXPECT_EQ(got->X_WS.t(), want->t()) << x << ", " << y;
+        ++found;
+      }
+    }
+  }
+  std::printf("[ source ] %d footholds of %d wishes, %d by the nearest point\n", found, wishes,
+              by_the_nearest);
+  EXPECT_GT(found, 60);
+  EXPECT_GT(by_the_nearest, 10);  // the second seed is tried, and it matters
 }
 
 }  // namespace

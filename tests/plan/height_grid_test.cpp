@@ -71,6 +71,15 @@ TEST_P(HeightGridLayouts, MatchesBruteForceOnRandomPoints) {
     if (got) {
       EXPECT_EQ(height(*got), height(*best));
     }
+    // The nearest in the window (ties: the lower index).
+    std::optional<std::size_t> nearest;
+    for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+      const double h = height(i);
+      const double d2 = (ground(i) - g).squaredNorm();
+      if (d2 > radius * radius || h < lo || h > hi) continue;
+      if (!nearest || d2 < (ground(*nearest) - g).squaredNorm()) nearest = i;
+    }
+    EXPECT_EQ(grid.NearestIn(g, radius, lo, hi), nearest) << "query " << q;
     const Eigen::Vector2d b(u(rng), u(rng));
     const double half = 0.05 * std::abs(u(rng)) + 0.01;
     double top = -std::numeric_limits<double>::infinity();
@@ -110,6 +119,7 @@ TEST(HeightGrid, AnEmptyCloudHoldsNothing) {
   const std::vector<Eigen::Vector3f> none{Eigen::Vector3f(std::nanf(""), 0.0f, 0.0f)};
   const HeightGrid grid(G, none, 0.02);
   EXPECT_FALSE(grid.HighestIn({0, 0}, 1.0, -1.0, 1.0).has_value());
+  EXPECT_FALSE(grid.NearestIn({0, 0}, 1.0, -1.0, 1.0).has_value());
   EXPECT_EQ(grid.MaxAlong({0, 0}, {1, 1}, 0.1), -std::numeric_limits<double>::infinity());
   int visits = 0;
   grid.ForEachCellTop({0, 0}, 1.0, [&](const Eigen::Vector2d&, double) { ++visits; });
@@ -147,6 +157,14 @@ TEST(HeightGrid, RejectsBadArgumentsNamingThem) {
             std::string::npos);
   EXPECT_NE(message([&] {
               grid.HighestIn({0, 0}, 0.1, std::nan(""), 1.0);
+            }).find("height window"),
+            std::string::npos);
+  EXPECT_NE(message([&] {
+              grid.NearestIn({0, 0}, std::nan(""), 0.0, 1.0);
+            }).find("radius_m"),
+            std::string::npos);
+  EXPECT_NE(message([&] {
+              grid.NearestIn({0, 0}, 0.1, 0.0, std::nan(""));
             }).find("height window"),
             std::string::npos);
 }

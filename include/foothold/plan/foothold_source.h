@@ -103,9 +103,12 @@ std::unique_ptr<FootholdSource> MakeMapFootholdSource(const PatchMap& map, const
 /// Footholds fitted on demand: at the wanted point, the highest cloud point within the height
 /// window near the snapped point seeds FootholdFinder::At (the pipeline's fit, validation,
 /// contact at the wanted heading, positive residual, footprint check and score); a foothold
-/// must be stable. A filter given to Find sees the contact's pose between
-/// FootholdFinder::PlaceContact and CheckContact, so a pose it turns down costs no positive
-/// residual or footprint check. Terrain heights: the cloud's points on the terrain grid. `finder`
+/// must be stable. When that seed gives none, the window's point nearest the snapped point
+/// seeds a second try (the highest point near a wish is often a bump's top, whose neighborhood
+/// fails where its surroundings would not). A filter given to Find sees each contact's pose
+/// between FootholdFinder::PlaceContact and CheckContact, so a pose it turns down costs no
+/// positive residual or footprint check (but for the first seed's when the answer hangs on
+/// whether it stands). Terrain heights: the cloud's points on the terrain grid. `finder`
 /// is referenced: it must outlive the source. Fits and contacts are cached (the source is not safe
 /// to call from several threads at once).
 /// @throws std::invalid_argument if options are invalid.
