@@ -35,7 +35,7 @@ fit:
   function_tolerance: 1.0e-6
   parameter_tolerance: 1.0e-8
   gradient_tolerance: 1.0e-10
-  plane_boundary: circle      # circle, ellipse, rectangle or quad
+  plane_boundary: ellipse     # circle, ellipse, rectangle or quad (FitOptions' own: circle)
   boundary_coverage_probability: 0.95
   # validation
   min_points: 10

@@ -30,6 +30,7 @@ SeedMethod SeedMethodFromString(std::string_view name, std::string_view field) {
 FitOptions DefaultPipelineFitOptions() {
   FitOptions fit;
   fit.max_points = kDefaultPipelineMaxPoints;
+  fit.plane_boundary = kDefaultPipelinePlaneBoundary;
   return fit;
 }
 

@@ -145,32 +145,52 @@ TEST(PointCloudPcl, PipelineOnAPclCloudIsThePipelineOnItsCloud) {
   EXPECT_EQ(actual.viewpoint_W, Eigen::Vector3d(0.5, 0.25, 2.0));
   ASSERT_FALSE(actual.map.patches().empty());
   for (const MapPatch& patch : actual.map.patches()) EXPECT_NEAR(patch.p_W.z(), 0.0, 1e-6);
-  // A sole over the floor's hole (x 0.30-0.39, y 0.20-0.25, no returns) is over unseen ground,
-  // so not stable; every other foothold is a stable full-sole contact with a top score.
-  int over_hole = 0, on_floor = 0;
-  for (const SeedResult& seed : actual.seeds) {
-    if (!seed.map_index.has_value()) continue;
-    const Contact& contact = *seed.contact->contact;
-    bool overlaps = false;
-    for (double u = -0.1; u <= 0.1; u += 0.005) {
-      for (double v = -0.05; v <= 0.05; v += 0.005) {
+  // A sole over the floor's hole (x 0.30-0.39, y 0.20-0.25, no returns) by at least one
+  // footprint cell (PipelineOptions::footprint_cell_m, 2.5 cm: the unseen rule's resolution) is
+  // over unseen ground, so not stable; a sole clear of the hole is a stable full-sole contact
+  // with a top score. A sliver under one cell (a sole's corner) is within the rule's resolution:
+  // counted, not judged. Seeds at the hole's rim put soles over it.
+  const auto share_over_hole = [](const Contact& contact) {
+    int in = 0, all = 0;
+    for (double u = -0.0975; u < 0.1; u += 0.005) {
+      for (double v = -0.0475; v < 0.05; v += 0.005) {
         const Eigen::Vector3d q = contact.X_WS.ToWorld(Eigen::Vector3d(u, v, 0.0));
-        overlaps = overlaps || (q.x() > 0.305 && q.x() < 0.385 && q.y() > 0.205 && q.y() < 0.245);
+        in += q.x() > 0.30 && q.x() < 0.39 && q.y() > 0.20 && q.y() < 0.25;
+        ++all;
       }
     }
-    const double score = actual.map.patches()[*seed.map_index].score;
-    if (overlaps) {
-      ++over_hole;
-      EXPECT_GT(seed.footprint.unseen, 0u);
-      EXPECT_FALSE(contact.stable);
-    } else if (seed.footprint.unseen == 0) {
-      ++on_floor;
-      EXPECT_TRUE(contact.stable);
-      EXPECT_GT(score, 0.99);
+    return static_cast<double>(in) / all;
+  };
+  const double cell_share = 0.025 * 0.025 / (0.20 * 0.10);
+  PipelineOptions rim = options;
+  rim.seed_points_W = {Eigen::Vector3d(0.35, 0.19, 0.0), Eigen::Vector3d(0.29, 0.22, 0.0),
+                       Eigen::Vector3d(0.40, 0.23, 0.0), Eigen::Vector3d(0.34, 0.26, 0.0)};
+  const PipelineResult at_rim = RunPipeline(cloud_pcl, *foot, rim);
+  int over_hole = 0, on_floor = 0, slivers = 0;
+  for (const PipelineResult* r : {&actual, &at_rim}) {
+    for (const SeedResult& seed : r->seeds) {
+      if (!seed.map_index.has_value()) continue;
+      const Contact& contact = *seed.contact->contact;
+      const double share = share_over_hole(contact);
+      const double score = r->map.patches()[*seed.map_index].score;
+      if (share >= cell_share) {
+        ++over_hole;
+        EXPECT_GT(seed.footprint.unseen, 0u);
+        EXPECT_FALSE(contact.stable);
+      } else if (share > 0.0) {
+        ++slivers;
+      } else {
+        ++on_floor;
+        EXPECT_EQ(seed.footprint.unseen, 0u);
+        EXPECT_TRUE(contact.stable);
+        EXPECT_GT(score, 0.99);
+      }
     }
   }
   EXPECT_GT(on_floor, 0);
-  std::cout << on_floor << " footholds on the floor, " << over_hole << " over the hole\n";
+  EXPECT_GT(over_hole, 0);
+  std::cout << on_floor << " footholds on the floor, " << over_hole << " over the hole, " << slivers
+            << " with a corner over it\n";
   // Seeds given as PCL indices.
   options.seed_points_W = GatherPoints(cloud_pcl, pcl::Indices{0, 2000, 4940});
   const PipelineResult seeded = RunPipeline(cloud_pcl, *foot, options);
@@ -292,13 +312,13 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         // A DRC staircase, z up, the lidar's position from SOURCES.md (the file has none).
         PipelineCase{"tilted-steps.pcd", "rect:0.20x0.10", Eigen::Vector3d::UnitZ(),
-                     Eigen::Vector3d(0.248, 0.012, 1.806), 200, 108},
+                     Eigen::Vector3d(0.248, 0.012, 1.806), 200, 149},
         // A Kinect v2 over a stair, organized, +x down along gravity.
         PipelineCase{"0000_cloud.pcd", "rect:0.20x0.10", -Eigen::Vector3d::UnitX(), std::nullopt,
-                     100, 29},
+                     100, 41},
         // PCL's table scene, organized with NaN returns, camera frame looking down at the table.
         PipelineCase{"table_scene_mug_stereo_textured.pcd", "rect:0.10x0.05",
-                     Eigen::Vector3d(0.0, -1.0, -1.0), std::nullopt, 100, 17}));
+                     Eigen::Vector3d(0.0, -1.0, -1.0), std::nullopt, 100, 35}));
 
 }  // namespace
 }  // namespace foothold

@@ -77,14 +77,15 @@ def test_steps_match_foothold_run(real_data, cli, tmp_path):
     # The same map file, byte for byte: every patch, contact and score printed the same.
     assert result.to_json_text(foot) == cli_text
     assert result.to_json(foot) == json.loads(cli_text)
-    # 108 footholds, one per cell, with the ground seeds: the floor and block tops.
-    assert len(result.map.patches) == 108
+    # 150 footholds, 149 in the map (one outranked in its cell), with the ground seeds: the floor
+    # and block tops.
+    assert len(result.map.patches) == 149
     outcomes = json.loads(cli_text)["outcomes"]
-    assert outcomes["foothold"] == 108 and outcomes["outranked"] == 0
+    assert outcomes["foothold"] == 150 and outcomes["outranked"] == 1
     assert sum(v for k, v in outcomes.items() if k != "outranked") == 200 == len(result.seeds)
     # The seed results agree with the map: each foothold's score is its map record's score.
     in_map = [s for s in result.seeds if s.map_index is not None]
-    assert len(in_map) == 108
+    assert len(in_map) == 149
     for seed in in_map:
         assert seed.outcome == foothold.SeedOutcome.foothold
         record = result.map.patches[seed.map_index]
@@ -127,10 +128,10 @@ def test_organized_stair_with_a_config_matches_foothold_run(real_data, cli, tmp_
     cloud = foothold.read_cloud(path)
     result = foothold.run_pipeline(cloud, foot, loaded.options)
     assert result.to_json_text(foot) == cli_text
-    # 31 footholds, 29 in the map (two outranked in their cells), with the ground seeds.
+    # 42 footholds, 39 in the map (three outranked in their cells), with the ground seeds.
     outcomes = json.loads(cli_text)["outcomes"]
-    assert (outcomes["foothold"], outcomes["outranked"]) == (31, 2)
-    assert len(result.map.patches) == 29
+    assert (outcomes["foothold"], outcomes["outranked"]) == (42, 3)
+    assert len(result.map.patches) == 39
     # The organized (H, W, 3) array of the same points is the same cloud but for the viewpoint,
     # which this file puts at the origin, as an array's cloud has it.
     grid = foothold.run_pipeline(cloud.points_grid, foot, loaded.options)
@@ -185,7 +186,7 @@ def test_an_array_is_the_cloud_of_its_points():
     # The (H, W, 3) grid is an organized cloud of the same points, in the same order.
     grid = foothold.run_pipeline(points, foot, options)
     assert grid.to_json(foot) == expected.to_json(foot)
-    assert len(expected.map.patches) == 4
+    assert len(expected.map.patches) == 10
 
 
 def test_a_level_floor_gives_perfect_footholds():

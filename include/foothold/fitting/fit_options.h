@@ -130,7 +130,8 @@ struct FitOptions {
   // ---- The patch (FitPatch, patch_fit.h) ----
 
   /// The boundary of a plane patch (the other surfaces' boundaries are fixed: patch.h). A circle,
-  /// as on the paper's planar footholds (Sec. V).
+  /// as on the paper's planar footholds (Sec. V); the pipeline's default is an ellipse
+  /// (kDefaultPipelinePlaneBoundary, pipeline_options.h).
   BoundaryType plane_boundary = BoundaryType::kCircle;
   /// The boundary fit's coverage probability (boundary_fit.h), in (0, 1].
   double boundary_coverage_probability = kDefaultCoverageProbability;

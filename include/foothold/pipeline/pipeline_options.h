@@ -48,8 +48,19 @@ SeedMethod SeedMethodFromString(std::string_view name, std::string_view field = 
 /// all-points result, at a fraction of the fit time of neighborhoods of thousands of points.
 inline constexpr int kDefaultPipelineMaxPoints = 256;
 
-/// FitOptions with the pipeline's defaults (max_points = kDefaultPipelineMaxPoints; the rest as
-/// FitOptions{}).
+/// The pipeline's default FitOptions::plane_boundary: an ellipse, not FitOptions' circle (the
+/// paper's). A depth camera or lidar samples a neighborhood's disc unevenly (denser on its near
+/// side), so the points' smaller spread, which sizes the circle, is shorter than the disc: the
+/// circle then holds too little of the ground for the sole (no contact) and its centre shifts to
+/// the dense side (coverage holes); the ellipse keeps the longer spread. Measured at 300 seeds
+/// (docs/pipeline.md): on scene seeds 1-12 the truth's coverage 0.802-0.854 -> 0.915-0.937,
+/// stable footholds 1135 -> 2007, truly safe 1134 -> 2006; on the shared real clouds 24-113%
+/// more stable footholds (the stereo table 2 -> 6). A rectangle covers about as much but is less
+/// safe (2048 of 2058).
+inline constexpr BoundaryType kDefaultPipelinePlaneBoundary = BoundaryType::kEllipse;
+
+/// FitOptions with the pipeline's defaults (max_points = kDefaultPipelineMaxPoints,
+/// plane_boundary = kDefaultPipelinePlaneBoundary; the rest as FitOptions{}).
 FitOptions DefaultPipelineFitOptions();
 
 struct PipelineOptions {
