@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -111,8 +112,11 @@ class MapFootholdSource final : public FootholdSource {
         ground_.Heading(static_cast<double>(bin) * options_.yaw_resolution_deg * M_PI / 180.0);
     const ContactAnalysis analysis = AnalyzeContact(entry.patch, foot_, query);
     std::optional<StepFoothold> f;
+    // The bump height of the pipeline's footprint check at this entry's noise.
+    const double bump_m =
+        std::max(kLeastBump_m, options_.bump_sigmas * entry.noise_sigma_m.value_or(0.0));
     if (analysis.contained && analysis.contact.has_value() && analysis.contact->stable &&
-        FootprintClear(analysis.contact->X_WS)) {
+        FootprintClear(analysis.contact->X_WS, bump_m)) {
       const Contact& c = *analysis.contact;
       f = StepFoothold{
           entry.patch,     c.X_WS,      c.set.type, c.points_W, facts_[i].positive_residual_m,
@@ -121,18 +125,21 @@ class MapFootholdSource final : public FootholdSource {
     return contacts_.emplace(key, std::move(f)).first->second;
   }
 
-  // Whether no surface of the map rises more than kBumpTolerance_m above the sole at X_WS inside
-  // its footprint (tested on the highest sample of each terrain cell). The map's own positive
+  // Whether no surface of the map rises more than bump_m above the sole at X_WS inside its
+  // footprint (tested on the highest sample of each terrain cell). The map's own positive
   // residual and footprint checks were made at the map's yaw; a sole turned to another yaw covers
   // other ground (a rock beside the patch), which the map's patches, sampled on the terrain grid,
-  // still show.
-  bool FootprintClear(const Pose& X_WS) const {
+  // still show. Neighbouring patches of one noisy floor differ by about the noise, so the
+  // tolerance follows it as the pipeline's bump height does (a fixed 1 cm turned down most of a
+  // dense map's soles on far ground: on the scene's dense map the walk across took 914
+  // expansions and 13 steps, with the noise's tolerance 72 and 10).
+  bool FootprintClear(const Pose& X_WS, double bump_m) const {
     bool clear = true;
     terrain_.ForEachCellTop(ground_.Ground(X_WS.t()), foot_.FootprintRadius(),
                             [&](const Eigen::Vector2d& g, double h) {
                               if (!clear) return;
                               const Eigen::Vector3d p_S = X_WS.ToLocal(ground_.Point(g, h));
-                              if (p_S.z() > kBumpTolerance_m && foot_.InFootprint(p_S.head<2>())) {
+                              if (p_S.z() > bump_m && foot_.InFootprint(p_S.head<2>())) {
                                 clear = false;
                               }
                             });
@@ -140,7 +147,7 @@ class MapFootholdSource final : public FootholdSource {
   }
 
   // 1 cm: the pipeline's least bump height (PipelineOptions::bump_sigmas).
-  static constexpr double kBumpTolerance_m = 0.01;
+  static constexpr double kLeastBump_m = 0.01;
 
   const PatchMap& map_;
   const Foot& foot_;
@@ -164,6 +171,8 @@ void FootholdSourceOptions::Validate() const {
       "yaw_resolution_deg", yaw_resolution_deg, "must be in (0, 90] (degrees)");
   RequireValue(std::isfinite(terrain_cell_m) && terrain_cell_m > 0.0, "terrain_cell_m",
                terrain_cell_m, "must be a finite length > 0 (m)");
+  RequireValue(std::isfinite(bump_sigmas) && bump_sigmas >= 0.0, "bump_sigmas", bump_sigmas,
+               "must be finite and >= 0");
 }
 
 std::unique_ptr<FootholdSource> MakeMapFootholdSource(const PatchMap& map, const Foot& foot,

@@ -11,15 +11,18 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "foothold/contact/foot_factory.h"
+#include "foothold/map/patch_map.h"
 #include "foothold/pipeline/pipeline.h"
 #include "pipeline/scene_cloud.h"
 #include "plan/height_grid.h"
+#include "support/thrown_message.h"
 
 namespace foothold {
 namespace {
@@ -164,6 +167,57 @@ TEST(FootholdSource, TheCloudSourceTriesTheNearestPointWhenTheHighestFails) {
               by_the_nearest);
   EXPECT_GT(found, 60);
   EXPECT_GT(by_the_nearest, 10);  // the second seed is tried, and it matters
+}
+
+// A level disc of radius_m at p_W as a map entry, stable as the map says, with a noise sigma.
+MapPatch LevelDisc(const Eigen::Vector3d& p_W, double radius_m, std::optional<double> sigma_m) {
+  MapPatch entry{Patch(SurfaceType::kPlane, Eigen::Vector2d::Zero(), Boundary::Circle(radius_m),
+                       Pose(Eigen::Vector3d::Zero(), p_W)),
+                 p_W, Eigen::Vector3d::UnitX(), 0.9};
+  ContactAnalysis contact;
+  contact.contained = true;
+  contact.contact.emplace();
+  contact.contact->X_WS = Pose(Eigen::Vector3d::Zero(), p_W);
+  contact.contact->stable = true;
+  contact.contact->residual.emplace();
+  entry.contact = std::move(contact);
+  entry.noise_sigma_m = sigma_m;
+  return entry;
+}
+
+// A map source turns a sole down when another map surface rises over its footprint by more than
+// the bump height at the entry's noise, max(1 cm, bump_sigmas sigma), and not when it rises less.
+TEST(FootholdSource, AMapSourcesBumpHeightFollowsTheEntrysNoise) {
+  const std::unique_ptr<Foot> foot = ParseFoot("rect:0.2x0.1");
+  const double inf = std::numeric_limits<double>::infinity();
+  for (const auto& [sigma_m, rise_m, clear] :
+       {std::tuple{std::optional<double>{}, 0.015, false},
+        std::tuple{std::optional<double>{0.001}, 0.015, false},
+        std::tuple{std::optional<double>{0.005}, 0.015, true},
+        std::tuple{std::optional<double>{0.005}, 0.025, false},
+        std::tuple{std::optional<double>{0.005}, 0.005, true}}) {
+    PatchMap map(Eigen::Vector3d::UnitZ(), 0.05);
+    map.Insert(LevelDisc(Eigen::Vector3d::Zero(), 0.14, sigma_m));
+    // A small disc (no room for the sole itself) under the sole's front half.
+    map.Insert(LevelDisc(Eigen::Vector3d(0.06, 0.0, rise_m), 0.03, sigma_m));
+    const std::unique_ptr<FootholdSource> source = MakeMapFootholdSource(map, *foot);
+    const std::optional<StepFoothold> f =
+        source->Find(Eigen::Vector2d::Zero(), -inf, inf, Eigen::Vector3d::UnitX());
+    EXPECT_EQ(f.has_value(), clear) << sigma_m.value_or(-1.0) << " " << rise_m;
+    if (f) {
+      EXPECT_EQ(f->map_index, std::optional<std::size_t>(0));
+    }
+  }
+  FootholdSourceOptions bad;
+  for (const double v : {-1.0, std::nan("")}) {
+    bad.bump_sigmas = v;
+    const PatchMap map(Eigen::Vector3d::UnitZ(), 0.05);
+    EXPECT_NE(test::ThrownMessage<std::invalid_argument>([&] {
+                MakeMapFootholdSource(map, *foot, bad);
+              }).find("bump_sigmas"),
+              std::string::npos)
+        << v;
+  }
 }
 
 }  // namespace

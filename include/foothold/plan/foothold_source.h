@@ -83,6 +83,11 @@ struct FootholdSourceOptions {
   double yaw_resolution_deg = 2.5;
   /// The terrain heights for the swing check are kept in ground cells of this side (m), > 0.
   double terrain_cell_m = 0.02;
+  /// A map source turns down a sole turned to a new yaw when a map surface rises more than
+  /// max(1 cm, bump_sigmas x the entry's noise sigma) above it inside its footprint (the
+  /// pipeline's bump height, PipelineOptions::bump_sigmas; an entry without a noise sigma: 1 cm).
+  /// Finite, >= 0.
+  double bump_sigmas = 4.0;
   /// @throws std::invalid_argument naming the option, its value and the rule.
   void Validate() const;
 };
@@ -91,7 +96,8 @@ struct FootholdSourceOptions {
 /// contact analysed again at the wanted heading (AnalyzeContact on the entry's patch: the contact
 /// pose, points and type at that yaw; it must be contained and stable). The positive residual and
 /// the footprint checks are the map's, made at the map's yaw (a map holds no cloud); a sole
-/// turned to another yaw must also have no map surface more than 1 cm above it inside its
+/// turned to another yaw must also have no map surface more than the bump height (max(1 cm,
+/// bump_sigmas x the entry's noise sigma)) above it inside its
 /// footprint (the map's patches, stable or not, sampled on the terrain grid). Terrain heights:
 /// those samples (terrain the map does not hold is unknown). `map` and `foot` are referenced: they
 /// must outlive the source. Contacts are cached (the source is not safe to call from several
