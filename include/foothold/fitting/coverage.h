@@ -52,9 +52,9 @@ struct CoverageOptions {
   /// t_i / n_e and t_o / n_e (the original's 0.5 and 0.5).
   double inside_threshold = 0.5;
   double outside_threshold = 0.5;
-  /// The ball the points were gathered in, for rules 7 and 8: its centre c (m, world frame), finite,
-  /// and its radius r (m), >= 0; infinity (the default) means no ball: no cell is unreachable
-  /// (the original's test). FitAtSeed sets both to each seed's.
+  /// The ball the points were gathered in, for rules 7 and 8: its centre c (m, world frame),
+  /// finite, and its radius r (m), >= 0; infinity (the default) means no ball: no cell is
+  /// unreachable (the original's test). FitAtSeed sets both to each seed's.
   Eigen::Vector3d ball_center_W = Eigen::Vector3d::Zero();
   double ball_radius_m = std::numeric_limits<double>::infinity();
 };
