@@ -9,6 +9,14 @@
 namespace foothold::internal {
 namespace {
 
+// The arguments of HighestIn and NearestIn.
+void RequireWindowQuery(double radius_m, double lo_m, double hi_m) {
+  RequireValue(std::isfinite(radius_m) && radius_m >= 0.0, "radius_m", radius_m,
+               "must be a finite length >= 0 (m)");
+  RequireValue(!std::isnan(lo_m) && !std::isnan(hi_m), "height window",
+               std::to_string(lo_m) + ", " + std::to_string(hi_m), "must not be NaN (m)");
+}
+
 // Squared distance from p to the segment [a, b].
 double SegmentDistance2(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
                         const Eigen::Vector2d& b) {
@@ -98,10 +106,7 @@ HeightGrid::HeightGrid(const GroundFrame& ground, std::span<const Eigen::Vector3
 
 std::optional<std::size_t> HeightGrid::HighestIn(const Eigen::Vector2d& g_G, double radius_m,
                                                  double lo_m, double hi_m) const {
-  RequireValue(std::isfinite(radius_m) && radius_m >= 0.0, "radius_m", radius_m,
-               "must be a finite length >= 0 (m)");
-  RequireValue(!std::isnan(lo_m) && !std::isnan(hi_m), "height window",
-               std::to_string(lo_m) + ", " + std::to_string(hi_m), "must not be NaN (m)");
+  RequireWindowQuery(radius_m, lo_m, hi_m);
   std::optional<std::size_t> best;
   float best_height = -std::numeric_limits<float>::infinity();
   const double r2 = radius_m * radius_m;
@@ -123,10 +128,7 @@ std::optional<std::size_t> HeightGrid::HighestIn(const Eigen::Vector2d& g_G, dou
 
 std::optional<std::size_t> HeightGrid::NearestIn(const Eigen::Vector2d& g_G, double radius_m,
                                                  double lo_m, double hi_m) const {
-  RequireValue(std::isfinite(radius_m) && radius_m >= 0.0, "radius_m", radius_m,
-               "must be a finite length >= 0 (m)");
-  RequireValue(!std::isnan(lo_m) && !std::isnan(hi_m), "height window",
-               std::to_string(lo_m) + ", " + std::to_string(hi_m), "must not be NaN (m)");
+  RequireWindowQuery(radius_m, lo_m, hi_m);
   std::optional<std::size_t> best;
   double best_d2 = radius_m * radius_m;
   for (std::int64_t i = Coord(g_G.x() - radius_m); i <= Coord(g_G.x() + radius_m); ++i) {

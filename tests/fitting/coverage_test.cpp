@@ -240,7 +240,7 @@ TEST(Coverage, CellsBeyondTheBallAreNotHolesButHolesWithinItAre) {
     EXPECT_LT(plain.coverage, 0.82) << trial;
     EXPECT_EQ(plain.unreachable_cells, 0);
     // Rules 7 and 8 (the corners left out, the ring of cells at the disc's edge asked only for
-    // their part within it): 0.92-1.00 here; rule 7 alone: from 0.84.
+    // their part within it): 0.92-1.00 here (rule 7 alone met the bound of 0.84 this test held).
     EXPECT_GE(with_ball.coverage, 0.9) << trial;
     EXPECT_GE(with_ball.coverage - plain.coverage, 0.08) << trial;
     EXPECT_GT(with_ball.unreachable_cells, 0);

@@ -22,6 +22,7 @@
 #include "foothold/pipeline/pipeline.h"
 #include "pipeline/scene_cloud.h"
 #include "plan/height_grid.h"
+#include "support/map_entry.h"
 #include "support/thrown_message.h"
 
 namespace foothold {
@@ -169,22 +170,6 @@ TEST(FootholdSource, TheCloudSourceTriesTheNearestPointWhenTheHighestFails) {
   EXPECT_GT(by_the_nearest, 10);  // the second seed is tried, and it matters
 }
 
-// A level disc of radius_m at p_W as a map entry, stable as the map says, with a noise sigma.
-MapPatch LevelDisc(const Eigen::Vector3d& p_W, double radius_m, std::optional<double> sigma_m) {
-  MapPatch entry{Patch(SurfaceType::kPlane, Eigen::Vector2d::Zero(), Boundary::Circle(radius_m),
-                       Pose(Eigen::Vector3d::Zero(), p_W)),
-                 p_W, Eigen::Vector3d::UnitX(), 0.9};
-  ContactAnalysis contact;
-  contact.contained = true;
-  contact.contact.emplace();
-  contact.contact->X_WS = Pose(Eigen::Vector3d::Zero(), p_W);
-  contact.contact->stable = true;
-  contact.contact->residual.emplace();
-  entry.contact = std::move(contact);
-  entry.noise_sigma_m = sigma_m;
-  return entry;
-}
-
 // A map source turns a sole down when another map surface rises over its footprint by more than
 // the bump height at the entry's noise, max(1 cm, bump_sigmas sigma), and not when it rises less.
 TEST(FootholdSource, AMapSourcesBumpHeightFollowsTheEntrysNoise) {
@@ -197,9 +182,9 @@ TEST(FootholdSource, AMapSourcesBumpHeightFollowsTheEntrysNoise) {
         std::tuple{std::optional<double>{0.005}, 0.025, false},
         std::tuple{std::optional<double>{0.005}, 0.005, true}}) {
     PatchMap map(Eigen::Vector3d::UnitZ(), 0.05);
-    map.Insert(LevelDisc(Eigen::Vector3d::Zero(), 0.14, sigma_m));
+    map.Insert(test::StableLevelDisc(Eigen::Vector3d::Zero(), 0.14, 0.9, sigma_m));
     // A small disc (no room for the sole itself) under the sole's front half.
-    map.Insert(LevelDisc(Eigen::Vector3d(0.06, 0.0, rise_m), 0.03, sigma_m));
+    map.Insert(test::StableLevelDisc(Eigen::Vector3d(0.06, 0.0, rise_m), 0.03, 0.9, sigma_m));
     const std::unique_ptr<FootholdSource> source = MakeMapFootholdSource(map, *foot);
     const std::optional<StepFoothold> f =
         source->Find(Eigen::Vector2d::Zero(), -inf, inf, Eigen::Vector3d::UnitX());

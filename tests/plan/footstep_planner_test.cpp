@@ -13,25 +13,14 @@
 #include "foothold/contact/foot_factory.h"
 #include "plan/sole_gap.h"
 #include "plan/stance_graph.h"
+#include "support/map_entry.h"
 
 namespace foothold {
 namespace {
 
 // A stable flat foothold of the map: a level disc of radius_m at (x, y, z).
 MapPatch FlatEntry(double x, double y, double z, double score, double radius_m = 0.14) {
-  const Eigen::Vector3d p_W(x, y, z);
-  MapPatch entry{Patch(SurfaceType::kPlane, Eigen::Vector2d::Zero(), Boundary::Circle(radius_m),
-                       Pose(Eigen::Vector3d::Zero(), p_W)),
-                 p_W, Eigen::Vector3d::UnitX(), score};
-  // The map's contact: a stable one with nothing under the sole.
-  ContactAnalysis contact;
-  contact.contained = true;
-  contact.contact.emplace();
-  contact.contact->X_WS = Pose(Eigen::Vector3d::Zero(), p_W);
-  contact.contact->stable = true;
-  contact.contact->residual.emplace();
-  entry.contact = std::move(contact);
-  return entry;
+  return test::StableLevelDisc(Eigen::Vector3d(x, y, z), radius_m, score);
 }
 
 // A field of level discs every `spacing` m over [x0, x1] x [y0, y1] at height z(x, y).
